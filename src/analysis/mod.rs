@@ -1,0 +1,1 @@
+//! Analysis of time histories. Filled in by the analysis work.

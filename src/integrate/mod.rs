@@ -1,0 +1,1 @@
+//! Time integrators. Filled in by the integrator work.

@@ -1,0 +1,1 @@
+//! Plots (SVG and PNG) with a shipped font. Filled in by the plotting work.

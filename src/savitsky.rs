@@ -1,0 +1,1 @@
+//! Savitsky (1964). Filled in by the Savitsky work.
