@@ -1,1 +1,4 @@
-//! Time integrators. Filled in by the integrator work.
+//! Placeholder until the integrator branch merges.
+pub trait OdeSystem<const N: usize> {
+    fn rhs(&mut self, t: f64, y: &[f64; N]) -> [f64; N];
+}

@@ -1,0 +1,202 @@
+//! The towed planing hull as an ODE system in the state `(z_G, θ, ż_G, θ̇)` (MODEL.md, "Totals,
+//! friction and the equations of motion"):
+//!
+//! ```text
+//! M z̈_G  = W − cosθ (F_h + F_cfd) − F_b + D sinθ
+//! I_yy θ̈ = M_h + M_cfd + M_b − D x_D
+//! ```
+//!
+//! with the accelerations inside F_h, M_h moved into the 2×2 added-mass matrix. Forward speed is
+//! constant, `x_G = U0 t`.
+
+use super::friction::friction_drag_n;
+use super::mass_matrix::MassMatrix;
+use crate::hull::PrismaticHull;
+use crate::integrate::OdeSystem;
+use crate::model::ModelOptions;
+use crate::strip::{ForceIntegrals, Instant, Quadrature, TransomCorrection, UniformStrips, integrate};
+use crate::water::Water;
+use crate::waves::{Wave, ramp};
+
+/// Index of each state component.
+pub const HEAVE: usize = 0;
+pub const PITCH: usize = 1;
+pub const HEAVE_VEL: usize = 2;
+pub const PITCH_RATE: usize = 3;
+
+/// `(z_G [m, down], θ [rad, bow up], ż_G [m/s], θ̇ [rad/s])`.
+pub type State = [f64; 4];
+
+/// Everything one evaluation of the equations of motion yields.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Evaluation {
+    /// z̈_G (m/s², down) and θ̈ (rad/s², bow up).
+    pub z_ddot_m_s2: f64,
+    pub theta_ddot_rad_s2: f64,
+    /// The integrals C_A … C_R and the cross-flow and buoyancy totals.
+    pub integrals: ForceIntegrals,
+    /// Hydrodynamic force `F_h = ∫ C_tr f_h` including the acceleration terms (N, up normal to
+    /// the keel) and its moment M_h (N m, bow up).
+    pub f_h_n: f64,
+    pub m_h_n_m: f64,
+    /// Friction drag D (N, aft along the keel).
+    pub friction_n: f64,
+    /// Tow force `R_T = (F_h + F_cfd) sinθ + D cosθ` (N).
+    pub resistance_n: f64,
+    /// Right-hand sides of the 2×2 system, R_z (N) and R_θ (N m).
+    pub r_z_n: f64,
+    pub r_theta_n_m: f64,
+    /// The 2×2 added-mass matrix.
+    pub mass_matrix: MassMatrix,
+}
+
+/// The model of one run: hull, water, speed, sea, options and quadrature.
+#[derive(Clone, Debug)]
+pub struct PlaningModel {
+    pub hull: PrismaticHull,
+    pub water: Water,
+    /// Forward speed U0 (m/s).
+    pub speed_m_s: f64,
+    pub wave: Wave,
+    pub options: ModelOptions,
+    pub quadrature: Quadrature,
+    /// Duration of the wave-amplitude ramp T_r (s); 0 for none.
+    pub ramp_s: f64,
+    /// Counts right-hand-side evaluations.
+    evaluations: u64,
+}
+
+impl PlaningModel {
+    /// A model with the seed's uniform strips of `sections` stations.
+    pub fn new(
+        hull: PrismaticHull,
+        water: Water,
+        speed_m_s: f64,
+        wave: Wave,
+        options: ModelOptions,
+        sections: usize,
+        ramp_s: f64,
+    ) -> Self {
+        let transom = TransomCorrection::new(
+            options.transom_correction,
+            hull.transom_x_m(),
+            hull.beam_m,
+            speed_m_s,
+            water.gravity_m_s2,
+        );
+        let quadrature = Quadrature::Uniform(UniformStrips::new(
+            sections,
+            hull.transom_x_m(),
+            hull.bow_x_m(),
+            &transom,
+        ));
+        Self {
+            hull,
+            water,
+            speed_m_s,
+            wave,
+            options,
+            quadrature,
+            ramp_s,
+            evaluations: 0,
+        }
+    }
+
+    /// Weight W = M g (N).
+    pub fn weight_n(&self) -> f64 {
+        self.hull.mass_kg * self.water.gravity_m_s2
+    }
+
+    /// The per-instant context the sections share.
+    pub fn instant(&self, t_s: f64, y: &State) -> Instant<'_> {
+        let (sin_theta, cos_theta) = y[PITCH].sin_cos();
+        Instant {
+            t_s,
+            x_g_m: self.speed_m_s * t_s,
+            z_g_m: y[HEAVE],
+            sin_theta,
+            cos_theta,
+            z_g_dot_m_s: y[HEAVE_VEL],
+            theta_dot_rad_s: y[PITCH_RATE],
+            speed_m_s: self.speed_m_s,
+            vcg_m: self.hull.vcg_m,
+            density_kg_m3: self.water.density_kg_m3,
+            gravity_m_s2: self.water.gravity_m_s2,
+            wave: &self.wave,
+            ramp: ramp(t_s, self.ramp_s),
+            options: &self.options,
+        }
+    }
+
+    /// Evaluate the equations of motion at `(t, y)`.
+    pub fn evaluate(&self, t_s: f64, y: &State) -> Evaluation {
+        let inst = self.instant(t_s, y);
+        let (st, ct) = (inst.sin_theta, inst.cos_theta);
+        let ig = integrate(&inst, &self.hull, &self.quadrature);
+        let friction_n = if self.options.friction {
+            friction_drag_n(
+                self.water.density_kg_m3,
+                self.water.kinematic_viscosity_m2_s,
+                self.speed_m_s,
+                ig.wetted_area_m2,
+                ig.wetted_keel_m,
+                self.options.roughness_allowance,
+            )
+        } else {
+            0.0
+        };
+        let r_z = self.weight_n() - ct * (ig.f_h_known_n + ig.f_cfd_n) - ig.f_b_n + friction_n * st;
+        let r_theta = ig.m_h_known_n_m + ig.m_cfd_n_m + ig.m_b_n_m
+            - friction_n * self.hull.friction_lever_m();
+        let mm = MassMatrix::new(
+            self.hull.mass_kg,
+            self.hull.pitch_inertia_kg_m2(),
+            ig.c_a,
+            ig.c_d,
+            ig.c_n,
+            ct,
+        );
+        let [z_ddot, theta_ddot] = mm.solve([r_z, r_theta]);
+        // F_h and M_h with the acceleration terms m_a (z̈ cosθ − θ̈ x') restored.
+        let f_h = ig.f_h_known_n + z_ddot * ct * ig.c_a - theta_ddot * ig.c_d;
+        let m_h = ig.m_h_known_n_m + z_ddot * ct * ig.c_d - theta_ddot * ig.c_n;
+        Evaluation {
+            z_ddot_m_s2: z_ddot,
+            theta_ddot_rad_s2: theta_ddot,
+            integrals: ig,
+            f_h_n: f_h,
+            m_h_n_m: m_h,
+            friction_n,
+            resistance_n: (f_h + ig.f_cfd_n) * st + friction_n * ct,
+            r_z_n: r_z,
+            r_theta_n_m: r_theta,
+            mass_matrix: mm,
+        }
+    }
+
+    /// The state derivative `(ż, θ̇, z̈, θ̈)`.
+    #[inline]
+    pub fn derivative(&self, t_s: f64, y: &State) -> State {
+        let e = self.evaluate(t_s, y);
+        [y[HEAVE_VEL], y[PITCH_RATE], e.z_ddot_m_s2, e.theta_ddot_rad_s2]
+    }
+
+    /// Right-hand-side evaluations made through [`OdeSystem`] so far.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    /// Vertical acceleration (m/s², down) of body station x' from z̈ and θ̈:
+    /// `a_s ≈ z̈_G − x'_s θ̈ cosθ` (MODEL.md).
+    pub fn station_acceleration_m_s2(x_m: f64, theta_rad: f64, e: &Evaluation) -> f64 {
+        e.z_ddot_m_s2 - x_m * e.theta_ddot_rad_s2 * theta_rad.cos()
+    }
+}
+
+impl OdeSystem<4> for PlaningModel {
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &State) -> State {
+        self.evaluations += 1;
+        self.derivative(t, y)
+    }
+}

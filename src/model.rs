@@ -1,0 +1,169 @@
+//! Model options: every coefficient and rule MODEL.md asks to be a named, documented choice, with
+//! MODEL.md's default, so a user can reproduce the seed and also try the alternatives.
+
+use serde::{Deserialize, Serialize};
+
+/// Sectional added-mass coefficient C_m in `m_a = C_m (π/2) ρ b²`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AddedMassCoefficient {
+    /// Payne's deadrise coefficient `C_m = (1 − β/π)²`, β in radians (seed eq. 16). Default.
+    Payne,
+    /// A constant C_m (1 is the flat-plate value of von Kármán and Wagner).
+    Constant(f64),
+}
+
+impl AddedMassCoefficient {
+    /// C_m for a section of deadrise `deadrise_rad`.
+    pub fn value(self, deadrise_rad: f64) -> f64 {
+        match self {
+            AddedMassCoefficient::Payne => {
+                let r = 1.0 - deadrise_rad / std::f64::consts::PI;
+                r * r
+            }
+            AddedMassCoefficient::Constant(c) => c,
+        }
+    }
+}
+
+impl Serialize for AddedMassCoefficient {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            AddedMassCoefficient::Payne => s.serialize_str("payne"),
+            AddedMassCoefficient::Constant(c) => s.serialize_f64(*c),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for AddedMassCoefficient {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Name(String),
+            Number(f64),
+        }
+        match Raw::deserialize(d).map_err(|_| {
+            serde::de::Error::custom("added_mass_coefficient must be \"payne\" or a number")
+        })? {
+            Raw::Name(n) if n == "payne" => Ok(AddedMassCoefficient::Payne),
+            Raw::Name(n) => Err(serde::de::Error::custom(format!(
+                "added_mass_coefficient \"{n}\": allowed \"payne\" or a number"
+            ))),
+            Raw::Number(c) => Ok(AddedMassCoefficient::Constant(c)),
+        }
+    }
+}
+
+/// How the cross-flow drag depends on the normal velocity V.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CrossflowSign {
+    /// `f_cfd ∝ V²`: always a lift, as the seed (eq. 17). Default.
+    Squared,
+    /// `f_cfd ∝ V|V|`: the drag opposes the normal velocity, so it pulls down while V < 0.
+    Signed,
+}
+
+/// How the section's immersion h follows from the keel depth d below the local surface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Immersion {
+    /// `h = d / cosθ`: along the section centreline (normal to the keel) up to a level surface.
+    /// Default.
+    Normal,
+    /// `h = d cosθ`: the other small-angle reading (about 1 % apart at 6° trim).
+    Cos,
+}
+
+/// All model options, each with MODEL.md's default.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ModelOptions {
+    /// C_m: `"payne"` (default) or a constant.
+    pub added_mass_coefficient: AddedMassCoefficient,
+    /// Cross-flow drag coefficient C_DC (Keuning 1994: 1.33).
+    pub crossflow_drag_coefficient: f64,
+    /// V² (default, as the seed) or V|V|.
+    pub crossflow_sign: CrossflowSign,
+    /// Buoyancy factor a_bf in `f_b = a_bf ρ g A` (0.5 at planing speeds).
+    pub buoyancy_factor: f64,
+    /// Garme's near-transom correction C_tr on the hydrodynamic and cross-flow forces (on).
+    pub transom_correction: bool,
+    /// Whether C_tr also multiplies buoyancy (seed eq. 7 writes it in; Appendix A leaves it
+    /// out; default off, see MODEL.md).
+    pub transom_on_buoyancy: bool,
+    /// Zarnick's exit rule: drop `ṁ_a V` where the section is leaving the water (ḣ < 0). Off.
+    pub exit_rule: bool,
+    /// Immersion rule (`"normal"`: h = d/cosθ, default; `"cos"`: h = d cosθ).
+    pub immersion: Immersion,
+    /// ITTC-1957 friction drag D (on).
+    pub friction: bool,
+    /// Roughness allowance ΔC_F added to the ITTC-1957 C_F (0).
+    pub roughness_allowance: f64,
+    /// Decay of the orbital velocity with the keel's depth, `e^{−k d}` (off: Zarnick evaluates
+    /// it at the undisturbed surface).
+    pub orbital_depth_decay: bool,
+    /// The momentum (hydrodynamic) force f_h and its added mass (on). Off only for hydrostatic
+    /// checks such as floating at rest.
+    pub hydrodynamic: bool,
+}
+
+impl Default for ModelOptions {
+    fn default() -> Self {
+        Self {
+            added_mass_coefficient: AddedMassCoefficient::Payne,
+            crossflow_drag_coefficient: 1.33,
+            crossflow_sign: CrossflowSign::Squared,
+            buoyancy_factor: 0.5,
+            transom_correction: true,
+            transom_on_buoyancy: false,
+            exit_rule: false,
+            immersion: Immersion::Normal,
+            friction: true,
+            roughness_allowance: 0.0,
+            orbital_depth_decay: false,
+            hydrodynamic: true,
+        }
+    }
+}
+
+impl ModelOptions {
+    /// The hull floating at rest: buoyancy alone with a_bf = 1 (no momentum force, no cross-flow
+    /// drag, no transom correction, no friction).
+    pub fn hydrostatic() -> Self {
+        Self {
+            crossflow_drag_coefficient: 0.0,
+            buoyancy_factor: 1.0,
+            transom_correction: false,
+            transom_on_buoyancy: false,
+            friction: false,
+            hydrodynamic: false,
+            ..Self::default()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn payne_coefficient_limits() {
+        // C_m = (1 − β/π)²: 1 for a flat plate, 0.25 at β = 90°.
+        assert_eq!(AddedMassCoefficient::Payne.value(0.0), 1.0);
+        let c = AddedMassCoefficient::Payne.value(std::f64::consts::FRAC_PI_2);
+        assert!((c - 0.25).abs() < 1e-15);
+        assert_eq!(AddedMassCoefficient::Constant(0.8).value(1.0), 0.8);
+    }
+
+    #[test]
+    fn options_read_from_toml_with_defaults() {
+        let o: ModelOptions = toml::from_str("added_mass_coefficient = 1.0\nexit_rule = true").unwrap();
+        assert_eq!(o.added_mass_coefficient, AddedMassCoefficient::Constant(1.0));
+        assert!(o.exit_rule);
+        assert_eq!(o.crossflow_drag_coefficient, 1.33);
+        let e = toml::from_str::<ModelOptions>("added_mass_coefficient = \"wagner\"").unwrap_err();
+        assert!(e.to_string().contains("payne"), "{e}");
+        assert!(toml::from_str::<ModelOptions>("buoyancy = 0.5").is_err());
+    }
+}
