@@ -1,1 +1,0 @@
-//! Savitsky (1964). Filled in by the Savitsky work.
