@@ -59,10 +59,7 @@ const TRIM_TOL_RAD: f64 = 1e-9;
 
 /// Solve the steady calm-water attitude of `model` (its wave is ignored).
 pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, EquilibriumError> {
-    let calm = PlaningModel {
-        wave: Wave::Calm,
-        ..model.clone()
-    };
+    let calm = model.with_wave(Wave::Calm);
     let moment = |theta: f64| -> Result<f64, EquilibriumError> {
         let z = balance_heave(&calm, theta)?;
         Ok(calm.evaluate(0.0, &[z, theta, 0.0, 0.0]).r_theta_n_m)
@@ -115,7 +112,7 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
 
 /// The depth of G at which the vertical forces balance at trim `theta` (calm, at rest in the
 /// body frame).
-fn balance_heave(model: &PlaningModel, theta: f64) -> Result<f64, EquilibriumError> {
+pub fn balance_heave(model: &PlaningModel, theta: f64) -> Result<f64, EquilibriumError> {
     let (s, c) = theta.sin_cos();
     let h = &model.hull;
     // Deepest keel point: z_k = z_G − x' sinθ + VCG cosθ over x' in [x_tr, x_bow].
@@ -191,10 +188,7 @@ pub fn calm_stability(
     start: Attitude,
     settings: &StabilitySettings,
 ) -> Result<Stability, MarchError> {
-    let mut calm = PlaningModel {
-        wave: Wave::Calm,
-        ..model.clone()
-    };
+    let mut calm = model.with_wave(Wave::Calm);
     let steps = (settings.duration_s / settings.dt_s).round() as u64;
     let window_start = 0.75 * settings.duration_s;
     let y0: State = [start.heave_m, start.trim_rad + settings.disturbance_rad, 0.0, 0.0];

@@ -34,6 +34,7 @@ pub mod hull;
 pub mod integrate;
 pub mod model;
 pub mod roots;
+pub mod run;
 pub mod io;
 pub mod savitsky;
 pub mod simulate;

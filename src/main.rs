@@ -1,1 +1,33 @@
-fn main() {}
+//! The `planing` binary: parse arguments, run the subcommand, print a typed error once.
+//! Exit codes: 0 success, 2 bad input (case, options, files), 1 a run that failed.
+
+mod cli;
+
+use clap::Parser;
+use cli::{Cli, Command};
+use planing::io::case::CaseError;
+use planing::io::presets;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Run(args) => cli::run::run(args),
+        Command::Presets { name } => presets_command(name.as_deref()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            if e.downcast_ref::<CaseError>().is_some() { ExitCode::from(2) } else { ExitCode::from(1) }
+        }
+    }
+}
+
+fn presets_command(name: Option<&str>) -> anyhow::Result<()> {
+    match name {
+        None => presets::names().iter().for_each(|n| println!("{n}")),
+        Some(n) => print!("{}", presets::preset(n)?.to_toml()),
+    }
+    Ok(())
+}

@@ -62,8 +62,6 @@ pub struct PlaningModel {
     pub quadrature: Quadrature,
     /// Duration of the wave-amplitude ramp T_r (s); 0 for none.
     pub ramp_s: f64,
-    /// Counts right-hand-side evaluations.
-    evaluations: u64,
 }
 
 impl PlaningModel {
@@ -98,7 +96,6 @@ impl PlaningModel {
             options,
             quadrature,
             ramp_s,
-            evaluations: 0,
         }
     }
 
@@ -181,9 +178,9 @@ impl PlaningModel {
         [y[HEAVE_VEL], y[PITCH_RATE], e.z_ddot_m_s2, e.theta_ddot_rad_s2]
     }
 
-    /// Right-hand-side evaluations made through [`OdeSystem`] so far.
-    pub fn evaluations(&self) -> u64 {
-        self.evaluations
+    /// The same model in another sea (the quadrature and its C_tr are kept).
+    pub fn with_wave(&self, wave: Wave) -> Self {
+        Self { wave, ..self.clone() }
     }
 
     /// Vertical acceleration (m/s², down) of body station x' from z̈ and θ̈:
@@ -196,7 +193,6 @@ impl PlaningModel {
 impl OdeSystem<4> for PlaningModel {
     #[inline]
     fn rhs(&mut self, t: f64, y: &State) -> State {
-        self.evaluations += 1;
         self.derivative(t, y)
     }
 }

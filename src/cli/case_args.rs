@@ -1,0 +1,99 @@
+//! The case a subcommand runs: a case file or a preset, with command-line overrides.
+
+use anyhow::Result;
+use clap::Args;
+use planing::integrate::Scheme;
+use planing::io::case::{CaseError, CaseFile, SpeedSpec};
+use planing::io::presets;
+use std::path::PathBuf;
+
+/// Which case, and what to change in it.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    /// Case file (TOML); see examples/.
+    #[arg(value_name = "CASE.toml", required_unless_present = "preset", conflicts_with = "preset")]
+    pub case: Option<PathBuf>,
+    /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m.
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// Forward speed (m/s), replacing the case's [speed].
+    #[arg(long, value_name = "M_S", conflicts_with = "v_over_sqrt_l")]
+    pub speed_m_s: Option<f64>,
+    /// Forward speed as V/√L (knots/√feet), replacing the case's [speed].
+    #[arg(long, value_name = "RATIO")]
+    pub v_over_sqrt_l: Option<f64>,
+    /// Regular-wave height over beam H/B (with --lambda-over-l puts a calm case into waves).
+    #[arg(long, value_name = "RATIO")]
+    pub h_over_b: Option<f64>,
+    /// Regular-wave length over hull length λ/L.
+    #[arg(long, value_name = "RATIO")]
+    pub lambda_over_l: Option<f64>,
+    /// Time step (s).
+    #[arg(long, value_name = "S")]
+    pub dt: Option<f64>,
+    /// Number of stations.
+    #[arg(long, value_name = "N")]
+    pub sections: Option<usize>,
+    /// Integrator: pce, pca, rk4, rkm, rkf.
+    #[arg(long, value_name = "NAME")]
+    pub integrator: Option<String>,
+    /// Simulated duration (s).
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+}
+
+impl CaseArgs {
+    /// The case file with the overrides applied (not yet validated).
+    pub fn case_file(&self) -> Result<CaseFile> {
+        let mut f = match (&self.case, &self.preset) {
+            (Some(path), _) => CaseFile::read(path)?,
+            (None, Some(name)) => presets::preset(name)?,
+            (None, None) => unreachable!("clap requires a case or a preset"),
+        };
+        if let Some(v) = self.speed_m_s {
+            f.speed = SpeedSpec { speed_m_s: Some(v), ..SpeedSpec::default() };
+        }
+        if let Some(r) = self.v_over_sqrt_l {
+            f.speed = SpeedSpec { v_over_sqrt_l: Some(r), ..SpeedSpec::default() };
+        }
+        match (&mut f.wave, self.h_over_b, self.lambda_over_l) {
+            (None, Some(h), Some(l)) => f.wave = Some(presets::regular_wave(h, l)),
+            (None, Some(_), None) | (None, None, Some(_)) => {
+                return Err(CaseError::Invalid {
+                    field: "--h-over-b/--lambda-over-l".into(),
+                    value: "only one given for a calm case".into(),
+                    allowed: "both, to put a calm case into regular waves".into(),
+                }
+                .into());
+            }
+            (Some(w), h, l) => {
+                if let Some(h) = h {
+                    w.height_over_beam = Some(h);
+                    w.height_m = None;
+                }
+                if let Some(l) = l {
+                    w.length_over_hull = Some(l);
+                    w.length_m = None;
+                }
+            }
+            (None, None, None) => {}
+        }
+        if let Some(dt) = self.dt {
+            f.numerics.dt_s = dt;
+        }
+        if let Some(n) = self.sections {
+            f.numerics.sections = n;
+        }
+        if let Some(name) = &self.integrator {
+            f.numerics.integrator = name.parse::<Scheme>().map_err(|e| CaseError::Invalid {
+                field: "--integrator".into(),
+                value: e.name.clone(),
+                allowed: "pce, pca, rk4, rkm, rkf".into(),
+            })?;
+        }
+        if let Some(d) = self.duration {
+            f.numerics.duration_s = Some(d);
+        }
+        Ok(f)
+    }
+}

@@ -1,0 +1,27 @@
+//! Command-line definitions: one struct per subcommand, each with a short function that calls
+//! the library.
+
+pub mod case_args;
+pub mod run;
+
+use clap::{Parser, Subcommand};
+
+/// Planing-craft heave and pitch in calm water and head waves (Zarnick 1978 strip theory).
+#[derive(Parser, Debug)]
+#[command(name = "planing", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Run one case: calm running attitude, then a time-marched run; writes history.csv and
+    /// summary.json.
+    Run(run::RunArgs),
+    /// List the built-in presets, or print one as a case file.
+    Presets {
+        /// Print this preset as TOML.
+        name: Option<String>,
+    },
+}

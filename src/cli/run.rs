@@ -1,0 +1,72 @@
+//! `planing run`: one case, written to history.csv and summary.json.
+
+use super::case_args::CaseArgs;
+use anyhow::Result;
+use clap::Args;
+use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::summary::RunSummary;
+use planing::run::run_case;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Output directory (created); default out/<case name>.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+pub fn run(args: &RunArgs) -> Result<()> {
+    let file = args.case.case_file()?;
+    let case = file.resolve()?;
+    let result = run_case(&case)?;
+    let out = args.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&case.name));
+    create_dir(&out)?;
+    write_csv(&out.join("history.csv"), &result.history)?;
+    let summary = RunSummary::new(&file, &result);
+    write_json(&out.join("summary.json"), &summary)?;
+    print_summary(&summary);
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
+fn print_summary(s: &RunSummary) {
+    let e = &s.equilibrium;
+    println!(
+        "{}: U = {:.3} m/s (V/√L {:.2}, C_v {:.2}), {} {} stations, dt {} s",
+        s.resolved.name,
+        s.resolved.speed_m_s,
+        s.v_over_sqrt_l,
+        s.beam_froude,
+        s.resolved.numerics.integrator,
+        s.resolved.numerics.sections,
+        s.resolved.numerics.dt_s
+    );
+    println!(
+        "calm water: trim {:.3}°, CG rise {:.4} m ({:.3} B), R_T/Δ {:.4} (pressure {:.4}, friction {:.4}), wetted keel {:.3} m",
+        e.trim_deg,
+        e.cg_rise_m,
+        e.cg_rise_over_beam,
+        e.resistance_over_weight,
+        e.pressure_resistance_over_weight,
+        e.friction_resistance_over_weight,
+        e.wetted_keel_m
+    );
+    if e.stable {
+        println!("stable: the calm run settles at trim {:.3}°", e.settled_trim_deg);
+    } else {
+        println!(
+            "UNSTABLE: the calm run porpoises, pitch double amplitude {:.3}°{}",
+            e.pitch_double_amplitude_deg,
+            e.oscillation_period_s.map(|p| format!(", period {p:.3} s")).unwrap_or_default()
+        );
+    }
+    if let Some(r) = &s.response {
+        println!(
+            "waves: heave RAO {:.3}, pitch RAO {:.3}, CG accel {:.3} g, bow accel {:.3} g (mean upward peaks over {} cycles)",
+            r.heave_rao, r.pitch_rao, r.cg_accel_g, r.bow_accel_g, r.cycles
+        );
+    }
+    println!("{} steps, {} rhs evaluations, {:.3} s wall", s.steps, s.rhs_evaluations, s.wall_time_s);
+}

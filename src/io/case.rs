@@ -1,0 +1,343 @@
+//! Case files: the TOML schema a user writes, its validation, and the resolved case the library
+//! runs. Every table is read with `deny_unknown_fields`, so a misspelt key is an error. Degrees
+//! and V/√L exist only here, at the edge; the resolved [`Case`] is SI with radians.
+
+use crate::hull::PrismaticHull;
+use crate::integrate::Scheme;
+use crate::model::{AddedMassCoefficient, ModelOptions};
+use crate::units;
+use crate::water::Water;
+use crate::waves::{RegularWave, Wave};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Steepest regular wave accepted, H/λ (Stokes' limit is about 1/7).
+pub const MAX_WAVE_STEEPNESS: f64 = 1.0 / 7.0;
+/// Fewest stations accepted.
+pub const MIN_SECTIONS: usize = 2;
+
+/// A bad case: reading, parsing or a value out of range.
+#[derive(Debug, thiserror::Error)]
+pub enum CaseError {
+    #[error("cannot read case file {path}: {source}")]
+    Read { path: PathBuf, source: std::io::Error },
+    #[error("case file {path}: {message}")]
+    Parse { path: PathBuf, message: String },
+    #[error("{field} = {value}: allowed {allowed}")]
+    Invalid { field: String, value: String, allowed: String },
+    #[error("unknown preset \"{name}\": allowed {allowed}")]
+    UnknownPreset { name: String, allowed: String },
+}
+
+impl CaseError {
+    fn invalid(field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
+        CaseError::Invalid { field: field.to_owned(), value: value.to_string(), allowed: allowed.into() }
+    }
+}
+
+/// `[hull]`: give exactly one of `mass_kg` and `displacement_m3`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HullSpec {
+    pub length_m: f64,
+    pub beam_m: f64,
+    pub deadrise_deg: f64,
+    pub lcg_from_transom_m: f64,
+    pub vcg_m: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub displacement_m3: Option<f64>,
+    pub gyradius_m: f64,
+}
+
+/// `[speed]`: exactly one of the three.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_m_s: Option<f64>,
+    /// Fridsma's V/√L, V in knots and L in feet.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub v_over_sqrt_l: Option<f64>,
+    /// C_v = U/√(gB).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beam_froude: Option<f64>,
+}
+
+/// Kinds of sea a case file may name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WaveKind {
+    Regular,
+}
+
+/// `[wave]` (absent: calm): one of `height_m`/`height_over_beam` and one of
+/// `length_m`/`length_over_hull`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaveSpec {
+    pub kind: WaveKind,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height_over_beam: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_over_hull: Option<f64>,
+}
+
+/// `[numerics]`, every key optional.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct NumericsSpec {
+    /// `pce`, `pca`, `rk4` (default), `rkm`, `rkf`.
+    pub integrator: Scheme,
+    /// Time step (s); default 0.001 (the seed: RK methods converge below 0.002 s).
+    pub dt_s: f64,
+    /// Simulated time (s); default 10 s calm, or the ramp plus 20 encounter periods in waves.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub duration_s: Option<f64>,
+    /// Number of stations (default 100).
+    pub sections: usize,
+    /// Interval between rows of history.csv (s), rounded to a whole number of steps.
+    pub output_interval_s: f64,
+    /// Encounter periods over which the wave amplitude ramps in (default 3).
+    pub ramp_periods: f64,
+}
+
+impl Default for NumericsSpec {
+    fn default() -> Self {
+        Self {
+            integrator: Scheme::Rk4,
+            dt_s: 0.001,
+            duration_s: None,
+            sections: 100,
+            output_interval_s: 0.01,
+            ramp_periods: 3.0,
+        }
+    }
+}
+
+/// A whole case file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// A label for outputs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub hull: HullSpec,
+    pub speed: SpeedSpec,
+    #[serde(default)]
+    pub water: Water,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wave: Option<WaveSpec>,
+    #[serde(default)]
+    pub numerics: NumericsSpec,
+    #[serde(default)]
+    pub model: ModelOptions,
+}
+
+/// Resolved numerics (SI).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Numerics {
+    pub integrator: Scheme,
+    pub dt_s: f64,
+    pub duration_s: f64,
+    pub sections: usize,
+    /// Rows of history every this many steps.
+    pub output_every_steps: u64,
+    pub output_interval_s: f64,
+    pub ramp_periods: f64,
+    /// Ramp duration, `ramp_periods × T_e` (s); 0 in calm water.
+    pub ramp_s: f64,
+}
+
+/// A validated case in SI units and radians, ready to run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Case {
+    pub name: String,
+    pub hull: PrismaticHull,
+    pub speed_m_s: f64,
+    pub water: Water,
+    pub wave: Wave,
+    pub numerics: Numerics,
+    pub model: ModelOptions,
+}
+
+impl Case {
+    /// Speed as Fridsma's V/√L.
+    pub fn v_over_sqrt_l(&self) -> f64 {
+        units::v_over_sqrt_l_from_speed(self.speed_m_s, self.hull.length_m)
+    }
+
+    /// Beam Froude number C_v.
+    pub fn beam_froude(&self) -> f64 {
+        units::beam_froude(self.speed_m_s, self.hull.beam_m, self.water.gravity_m_s2)
+    }
+}
+
+impl CaseFile {
+    /// Read and parse a case file (not yet validated).
+    pub fn read(path: &Path) -> Result<Self, CaseError> {
+        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read { path: path.to_owned(), source })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parse case-file text; `path` names it in errors.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
+        toml::from_str(text).map_err(|e| CaseError::Parse { path: path.to_owned(), message: e.to_string() })
+    }
+
+    /// The case file as TOML text.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("case files serialise")
+    }
+
+    /// Validate every value and resolve the case to SI.
+    pub fn resolve(&self) -> Result<Case, CaseError> {
+        let w = &self.water;
+        positive("water.density_kg_m3", w.density_kg_m3)?;
+        positive("water.kinematic_viscosity_m2_s", w.kinematic_viscosity_m2_s)?;
+        positive("water.gravity_m_s2", w.gravity_m_s2)?;
+
+        let h = &self.hull;
+        positive("hull.length_m", h.length_m)?;
+        positive("hull.beam_m", h.beam_m)?;
+        if !(h.deadrise_deg > 0.0 && h.deadrise_deg < 60.0) {
+            return Err(CaseError::invalid("hull.deadrise_deg", h.deadrise_deg, "between 0 and 60 (exclusive)"));
+        }
+        if !(h.lcg_from_transom_m > 0.0 && h.lcg_from_transom_m < h.length_m) {
+            return Err(CaseError::invalid(
+                "hull.lcg_from_transom_m",
+                h.lcg_from_transom_m,
+                format!("inside the hull, between 0 and hull.length_m = {} (exclusive)", h.length_m),
+            ));
+        }
+        finite("hull.vcg_m", h.vcg_m)?;
+        positive("hull.gyradius_m", h.gyradius_m)?;
+        let mass_kg = match (h.mass_kg, h.displacement_m3) {
+            (Some(m), None) => positive("hull.mass_kg", m)?,
+            (None, Some(v)) => positive("hull.displacement_m3", v)? * w.density_kg_m3,
+            (Some(_), Some(_)) => {
+                return Err(CaseError::invalid("hull.mass_kg", "given with hull.displacement_m3", "exactly one of the two"));
+            }
+            (None, None) => {
+                return Err(CaseError::invalid("hull.mass_kg", "missing", "exactly one of hull.mass_kg and hull.displacement_m3"));
+            }
+        };
+        let hull = PrismaticHull {
+            length_m: h.length_m,
+            beam_m: h.beam_m,
+            deadrise_rad: h.deadrise_deg.to_radians(),
+            lcg_from_transom_m: h.lcg_from_transom_m,
+            vcg_m: h.vcg_m,
+            mass_kg,
+            gyradius_m: h.gyradius_m,
+        };
+
+        let s = &self.speed;
+        let speed_m_s = match (s.speed_m_s, s.v_over_sqrt_l, s.beam_froude) {
+            (Some(v), None, None) => positive("speed.speed_m_s", v)?,
+            (None, Some(r), None) => units::speed_from_v_over_sqrt_l(positive("speed.v_over_sqrt_l", r)?, h.length_m),
+            (None, None, Some(c)) => {
+                units::speed_from_beam_froude(positive("speed.beam_froude", c)?, h.beam_m, w.gravity_m_s2)
+            }
+            _ => {
+                return Err(CaseError::invalid(
+                    "speed",
+                    format!("{} keys given", [s.speed_m_s, s.v_over_sqrt_l, s.beam_froude].iter().flatten().count()),
+                    "exactly one of speed_m_s, v_over_sqrt_l, beam_froude",
+                ));
+            }
+        };
+
+        let wave = match &self.wave {
+            None => Wave::Calm,
+            Some(ws) => {
+                let height_m = match (ws.height_m, ws.height_over_beam) {
+                    (Some(hm), None) => positive("wave.height_m", hm)?,
+                    (None, Some(r)) => positive("wave.height_over_beam", r)? * h.beam_m,
+                    _ => {
+                        return Err(CaseError::invalid("wave.height_m", "none or both of height_m, height_over_beam", "exactly one of the two"));
+                    }
+                };
+                let length_m = match (ws.length_m, ws.length_over_hull) {
+                    (Some(l), None) => positive("wave.length_m", l)?,
+                    (None, Some(r)) => positive("wave.length_over_hull", r)? * h.length_m,
+                    _ => {
+                        return Err(CaseError::invalid("wave.length_m", "none or both of length_m, length_over_hull", "exactly one of the two"));
+                    }
+                };
+                if height_m / length_m > MAX_WAVE_STEEPNESS {
+                    return Err(CaseError::invalid(
+                        "wave.height_m",
+                        format!("{height_m:.4} m over length {length_m:.4} m (H/λ = {:.4})", height_m / length_m),
+                        "H/λ at most 1/7 = 0.1429 (breaking limit)",
+                    ));
+                }
+                Wave::Regular(RegularWave::new(height_m, length_m, w.gravity_m_s2))
+            }
+        };
+
+        let n = &self.numerics;
+        positive("numerics.dt_s", n.dt_s)?;
+        if n.sections < MIN_SECTIONS {
+            return Err(CaseError::invalid("numerics.sections", n.sections, format!("at least {MIN_SECTIONS}")));
+        }
+        positive("numerics.output_interval_s", n.output_interval_s)?;
+        if !(n.ramp_periods >= 0.0 && n.ramp_periods.is_finite()) {
+            return Err(CaseError::invalid("numerics.ramp_periods", n.ramp_periods, "a finite number ≥ 0"));
+        }
+        let period_s = wave.regular().map(|rw| rw.encounter_period_s(speed_m_s));
+        let ramp_s = period_s.map_or(0.0, |p| n.ramp_periods * p);
+        let duration_s = match n.duration_s {
+            Some(d) => positive("numerics.duration_s", d)?,
+            None => period_s.map_or(10.0, |p| (ramp_s + 20.0 * p).max(10.0)),
+        };
+        if n.dt_s > duration_s {
+            return Err(CaseError::invalid("numerics.dt_s", n.dt_s, format!("at most numerics.duration_s = {duration_s}")));
+        }
+        let output_every_steps = ((n.output_interval_s / n.dt_s).round() as u64).max(1);
+
+        let m = &self.model;
+        if let AddedMassCoefficient::Constant(c) = m.added_mass_coefficient {
+            positive("model.added_mass_coefficient", c)?;
+        }
+        non_negative("model.crossflow_drag_coefficient", m.crossflow_drag_coefficient)?;
+        non_negative("model.buoyancy_factor", m.buoyancy_factor)?;
+        non_negative("model.roughness_allowance", m.roughness_allowance)?;
+
+        Ok(Case {
+            name: self.name.clone().unwrap_or_else(|| "case".to_owned()),
+            hull,
+            speed_m_s,
+            water: *w,
+            wave,
+            numerics: Numerics {
+                integrator: n.integrator,
+                dt_s: n.dt_s,
+                duration_s,
+                sections: n.sections,
+                output_every_steps,
+                output_interval_s: output_every_steps as f64 * n.dt_s,
+                ramp_periods: n.ramp_periods,
+                ramp_s,
+            },
+            model: *m,
+        })
+    }
+}
+
+fn finite(field: &str, v: f64) -> Result<f64, CaseError> {
+    if v.is_finite() { Ok(v) } else { Err(CaseError::invalid(field, v, "a finite number")) }
+}
+
+fn positive(field: &str, v: f64) -> Result<f64, CaseError> {
+    if v > 0.0 && v.is_finite() { Ok(v) } else { Err(CaseError::invalid(field, v, "a finite number > 0")) }
+}
+
+fn non_negative(field: &str, v: f64) -> Result<f64, CaseError> {
+    if v >= 0.0 && v.is_finite() { Ok(v) } else { Err(CaseError::invalid(field, v, "a finite number ≥ 0")) }
+}

@@ -1,0 +1,50 @@
+//! `summary.json` of one run: program version, the case as given and as resolved, the calm
+//! running condition, the wave response and the cost.
+
+use super::case::{Case, CaseFile};
+use crate::run::{EquilibriumReport, Response, RunResult};
+use serde::Serialize;
+
+/// The summary of one run.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunSummary {
+    pub version: &'static str,
+    /// The case file after command-line overrides, with every default filled in.
+    pub case: CaseFile,
+    /// The resolved case in SI units and radians.
+    pub resolved: Case,
+    pub v_over_sqrt_l: f64,
+    pub beam_froude: f64,
+    pub equilibrium: EquilibriumReport,
+    pub response: Option<Response>,
+    pub wall_time_s: f64,
+    pub steps: u64,
+    /// Right-hand-side evaluations by the integrator.
+    pub rhs_evaluations: u64,
+    /// Extra evaluations at each step for the history and the analysis.
+    pub diagnostic_evaluations: u64,
+    /// Station evaluations per second over the whole run.
+    pub station_evaluations_per_s: f64,
+}
+
+impl RunSummary {
+    /// The summary of `result` for case file `file`.
+    pub fn new(file: &CaseFile, result: &RunResult) -> Self {
+        let evals = result.march.rhs_evaluations + result.march.diagnostic_evaluations;
+        Self {
+            version: env!("CARGO_PKG_VERSION"),
+            case: file.clone(),
+            resolved: result.case.clone(),
+            v_over_sqrt_l: result.case.v_over_sqrt_l(),
+            beam_froude: result.case.beam_froude(),
+            equilibrium: result.equilibrium,
+            response: result.response,
+            wall_time_s: result.wall_time_s,
+            steps: result.march.steps,
+            rhs_evaluations: result.march.rhs_evaluations,
+            diagnostic_evaluations: result.march.diagnostic_evaluations,
+            station_evaluations_per_s: (evals as f64 * result.case.numerics.sections as f64)
+                / result.wall_time_s.max(1e-9),
+        }
+    }
+}

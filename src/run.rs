@@ -1,0 +1,315 @@
+//! One case end to end: the hull at rest, the steady calm running attitude and its stability,
+//! then (in waves) a time-marched run from that attitude with the amplitude ramped in, its
+//! history and its steady response.
+
+use crate::analysis::{AnalysisError, ExtremaStatistics, PeakStatistics, Series};
+use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::equilibrium::{
+    Attitude, EquilibriumError, Stability, StabilitySettings, SteadyAttitude, calm_stability, steady_attitude,
+};
+use crate::io::case::Case;
+use crate::model::ModelOptions;
+use crate::simulate::{MarchError, MarchStats, march};
+use crate::waves::Wave;
+use serde::Serialize;
+use std::ops::ControlFlow;
+use std::time::Instant as Clock;
+
+/// Why a run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error("steady running attitude: {0}")]
+    Equilibrium(#[from] EquilibriumError),
+    #[error("hull at rest: {0}")]
+    Rest(EquilibriumError),
+    #[error(transparent)]
+    March(#[from] MarchError),
+    #[error("response analysis: {0}")]
+    Analysis(#[from] AnalysisError),
+    #[error("duration {duration_s:.2} s leaves {cycles} whole encounter cycles after the ramp; need at least {needed}: raise numerics.duration_s")]
+    TooShort { duration_s: f64, cycles: usize, needed: usize },
+}
+
+/// The calm-water running condition.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct EquilibriumReport {
+    pub trim_deg: f64,
+    /// z_G, depth of G below the calm surface (m, down).
+    pub heave_m: f64,
+    /// Rise of G above its position floating at rest (m, up).
+    pub cg_rise_m: f64,
+    pub cg_rise_over_beam: f64,
+    pub resistance_n: f64,
+    pub resistance_over_weight: f64,
+    /// Pressure (normal-force) part `(F_h + F_cfd) sinθ` and friction part `D cosθ` of R_T/Δ.
+    pub pressure_resistance_over_weight: f64,
+    pub friction_resistance_over_weight: f64,
+    pub wetted_keel_m: f64,
+    pub wetted_keel_over_beam: f64,
+    /// Hull at rest: depth of G (m) and trim (deg).
+    pub rest_heave_m: f64,
+    pub rest_trim_deg: f64,
+    /// Calm-march verdict: false means the calm run porpoises.
+    pub stable: bool,
+    pub pitch_double_amplitude_deg: f64,
+    pub heave_double_amplitude_m: f64,
+    pub oscillation_period_s: Option<f64>,
+    /// Where the calm march settles (mean of its final window).
+    pub settled_trim_deg: f64,
+    pub settled_heave_m: f64,
+}
+
+/// Steady response to a regular wave (MODEL.md normalisation).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Response {
+    /// Heave double amplitude / H.
+    pub heave_rao: f64,
+    /// Pitch double amplitude / (2πH/λ).
+    pub pitch_rao: f64,
+    /// Mean upward peak per encounter cycle at G and at the bow gauge (g).
+    pub cg_accel_g: f64,
+    pub bow_accel_g: f64,
+    /// Highest upward peak in the window (g).
+    pub cg_accel_highest_g: f64,
+    pub bow_accel_highest_g: f64,
+    pub encounter_frequency_rad_s: f64,
+    pub encounter_period_s: f64,
+    /// The analysed window and its whole encounter cycles.
+    pub window_start_s: f64,
+    pub window_end_s: f64,
+    pub cycles: usize,
+}
+
+/// The full-resolution signals a run keeps for analysis (every step).
+#[derive(Clone, Debug, Default)]
+pub struct Signals {
+    pub t_s: Vec<f64>,
+    /// Heave, up, relative to the calm attitude (m).
+    pub heave_up_m: Vec<f64>,
+    pub pitch_rad: Vec<f64>,
+    /// Upward accelerations (g).
+    pub cg_accel_g: Vec<f64>,
+    pub bow_accel_g: Vec<f64>,
+    /// Wave elevation at G (m, up).
+    pub wave_at_cg_m: Vec<f64>,
+}
+
+/// One row of history.csv.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct HistoryRow {
+    pub t_s: f64,
+    pub heave_m: f64,
+    pub cg_depth_m: f64,
+    pub pitch_deg: f64,
+    pub heave_vel_m_s: f64,
+    pub pitch_rate_deg_s: f64,
+    pub cg_accel_g: f64,
+    pub bow_accel_g: f64,
+    pub wave_at_cg_m: f64,
+    pub f_hydro_n: f64,
+    pub f_crossflow_n: f64,
+    pub f_buoyancy_n: f64,
+    pub friction_n: f64,
+    pub resistance_n: f64,
+    pub wetted_keel_m: f64,
+}
+
+/// Everything a run produced.
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    pub case: Case,
+    pub equilibrium: EquilibriumReport,
+    pub stability: Stability,
+    pub history: Vec<HistoryRow>,
+    pub signals: Signals,
+    pub response: Option<Response>,
+    pub march: MarchStats,
+    pub wall_time_s: f64,
+}
+
+/// The model of a case.
+pub fn model_of(case: &Case) -> PlaningModel {
+    PlaningModel::new(
+        case.hull,
+        case.water,
+        case.speed_m_s,
+        case.wave,
+        case.model,
+        case.numerics.sections,
+        case.numerics.ramp_s,
+    )
+}
+
+/// The hull floating at rest: hydrostatic options, zero speed.
+pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
+    let rest = PlaningModel::new(
+        case.hull,
+        case.water,
+        0.0,
+        Wave::Calm,
+        ModelOptions::hydrostatic(),
+        case.numerics.sections,
+        0.0,
+    );
+    steady_attitude(&rest)
+}
+
+/// The steady calm attitude of a case, its report against the hull at rest, and its stability.
+pub fn calm_condition(case: &Case) -> Result<(SteadyAttitude, EquilibriumReport, Stability), RunError> {
+    let model = model_of(case);
+    let rest = rest_attitude(case).map_err(RunError::Rest)?;
+    let eq = steady_attitude(&model)?;
+    let stab = calm_stability(
+        &model,
+        eq.attitude,
+        &StabilitySettings::new(case.numerics.integrator, case.numerics.dt_s),
+    )?;
+    let weight = model.weight_n();
+    let e = &eq.evaluation;
+    let (st, ct) = eq.attitude.trim_rad.sin_cos();
+    let rise = rest.attitude.heave_m - eq.attitude.heave_m;
+    let report = EquilibriumReport {
+        trim_deg: eq.attitude.trim_rad.to_degrees(),
+        heave_m: eq.attitude.heave_m,
+        cg_rise_m: rise,
+        cg_rise_over_beam: rise / case.hull.beam_m,
+        resistance_n: e.resistance_n,
+        resistance_over_weight: e.resistance_n / weight,
+        pressure_resistance_over_weight: (e.f_h_n + e.integrals.f_cfd_n) * st / weight,
+        friction_resistance_over_weight: e.friction_n * ct / weight,
+        wetted_keel_m: e.integrals.wetted_keel_m,
+        wetted_keel_over_beam: e.integrals.wetted_keel_m / case.hull.beam_m,
+        rest_heave_m: rest.attitude.heave_m,
+        rest_trim_deg: rest.attitude.trim_rad.to_degrees(),
+        stable: stab.stable,
+        pitch_double_amplitude_deg: stab.pitch_double_amplitude_rad.to_degrees(),
+        heave_double_amplitude_m: stab.heave_double_amplitude_m,
+        oscillation_period_s: stab.period_s,
+        settled_trim_deg: stab.settled.trim_rad.to_degrees(),
+        settled_heave_m: stab.settled.heave_m,
+    };
+    Ok((eq, report, stab))
+}
+
+/// Fewest whole encounter cycles a response is taken over.
+pub const MIN_RESPONSE_CYCLES: usize = 3;
+
+/// Run a case: calm condition, then the time march (calm or in waves) and its response.
+pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
+    let clock = Clock::now();
+    let (eq, report, stability) = calm_condition(case)?;
+    let mut model = model_of(case);
+    let n = &case.numerics;
+    let steps = (n.duration_s / n.dt_s).round() as u64;
+    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let bow_x = case.hull.bow_gauge_x_m();
+    let g = case.water.gravity_m_s2;
+    let mut signals = Signals::default();
+    let cap = steps as usize + 1;
+    for v in [
+        &mut signals.t_s,
+        &mut signals.heave_up_m,
+        &mut signals.pitch_rad,
+        &mut signals.cg_accel_g,
+        &mut signals.bow_accel_g,
+        &mut signals.wave_at_cg_m,
+    ] {
+        v.reserve_exact(cap);
+    }
+    let mut history = Vec::with_capacity(cap / n.output_every_steps as usize + 1);
+    let mut step = 0u64;
+    let z_eq = eq.attitude.heave_m;
+    let wave = case.wave;
+    let ramp_s = n.ramp_s;
+    let (_, stats) = march(&mut model, n.integrator, n.dt_s, 0.0, y0, steps, |s| {
+        let e: &Evaluation = s.evaluation;
+        let y = s.state;
+        let cg_up = -e.z_ddot_m_s2 / g;
+        let bow_up = -PlaningModel::station_acceleration_m_s2(bow_x, y[PITCH], e) / g;
+        let zeta = wave.at(case.speed_m_s * s.t_s, s.t_s, crate::waves::ramp(s.t_s, ramp_s)).elevation_m;
+        signals.t_s.push(s.t_s);
+        signals.heave_up_m.push(z_eq - y[HEAVE]);
+        signals.pitch_rad.push(y[PITCH]);
+        signals.cg_accel_g.push(cg_up);
+        signals.bow_accel_g.push(bow_up);
+        signals.wave_at_cg_m.push(zeta);
+        if step % n.output_every_steps == 0 {
+            history.push(HistoryRow {
+                t_s: s.t_s,
+                heave_m: z_eq - y[HEAVE],
+                cg_depth_m: y[HEAVE],
+                pitch_deg: y[PITCH].to_degrees(),
+                heave_vel_m_s: -y[HEAVE_VEL],
+                pitch_rate_deg_s: y[PITCH_RATE].to_degrees(),
+                cg_accel_g: cg_up,
+                bow_accel_g: bow_up,
+                wave_at_cg_m: zeta,
+                f_hydro_n: e.f_h_n,
+                f_crossflow_n: e.integrals.f_cfd_n,
+                f_buoyancy_n: e.integrals.f_b_n,
+                friction_n: e.friction_n,
+                resistance_n: e.resistance_n,
+                wetted_keel_m: e.integrals.wetted_keel_m,
+            });
+        }
+        step += 1;
+        ControlFlow::Continue(())
+    })?;
+    let response = match case.wave {
+        Wave::Calm => None,
+        Wave::Regular(w) => Some(response_of(&signals, &w, case.speed_m_s, ramp_s, n.duration_s)?),
+    };
+    Ok(RunResult {
+        case: case.clone(),
+        equilibrium: report,
+        stability,
+        history,
+        signals,
+        response,
+        march: stats,
+        wall_time_s: clock.elapsed().as_secs_f64(),
+    })
+}
+
+/// The steady response over the second half of the time after the ramp, in whole encounter
+/// cycles ending at the last sample.
+fn response_of(
+    s: &Signals,
+    w: &crate::waves::RegularWave,
+    speed_m_s: f64,
+    ramp_s: f64,
+    duration_s: f64,
+) -> Result<Response, RunError> {
+    let period = w.encounter_period_s(speed_m_s);
+    let end = *s.t_s.last().unwrap_or(&0.0);
+    let available = (end - ramp_s).max(0.0);
+    let cycles = ((0.5 * available) / period).floor() as usize;
+    if cycles < MIN_RESPONSE_CYCLES {
+        return Err(RunError::TooShort { duration_s, cycles, needed: MIN_RESPONSE_CYCLES });
+    }
+    // Start so that `cycles` whole windows end just before the last sample.
+    let t0 = end - cycles as f64 * period - 1e-9 * period;
+    let heave = ExtremaStatistics::per_cycle(&Series::new(&s.t_s, &s.heave_up_m)?, t0, period)?;
+    let pitch = ExtremaStatistics::per_cycle(&Series::new(&s.t_s, &s.pitch_rad)?, t0, period)?;
+    let cg = PeakStatistics::per_cycle(&Series::new(&s.t_s, &s.cg_accel_g)?, t0, period)?;
+    let bow = PeakStatistics::per_cycle(&Series::new(&s.t_s, &s.bow_accel_g)?, t0, period)?;
+    let h = w.height_m();
+    Ok(Response {
+        heave_rao: heave.double_amplitude / h,
+        pitch_rao: pitch.double_amplitude / (w.wavenumber_rad_m * h),
+        cg_accel_g: cg.mean,
+        bow_accel_g: bow.mean,
+        cg_accel_highest_g: cg.highest,
+        bow_accel_highest_g: bow.highest,
+        encounter_frequency_rad_s: w.encounter_frequency_rad_s(speed_m_s),
+        encounter_period_s: period,
+        window_start_s: t0,
+        window_end_s: end,
+        cycles: cg.count,
+    })
+}
+
+/// The attitude a march ended in, for reporting.
+pub fn attitude_of(y: &State) -> Attitude {
+    Attitude { heave_m: y[HEAVE], trim_rad: y[PITCH] }
+}
