@@ -1,0 +1,33 @@
+//! PCE: Euler predictor with trapezoidal corrector (Heun's method), 2nd order.
+
+use super::{OdeSystem, StepOutcome, StepRule, combine};
+
+/// Heun's method (MODEL.md "Integrators", PCE): one explicit Euler predictor and one
+/// trapezoidal-rule corrector using the predicted slope,
+///
+/// ```text
+/// k₁ = f(tₙ, yₙ),   y* = yₙ + h k₁,   k₂ = f(tₙ + h, y*),   yₙ₊₁ = yₙ + h/2 (k₁ + k₂)
+/// ```
+///
+/// Local error O(h³), global error O(h²); 2 right-hand-side evaluations per step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Pce;
+
+impl<const N: usize> StepRule<N> for Pce {
+    fn advance<S: OdeSystem<N>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64; N],
+        dt: f64,
+    ) -> StepOutcome {
+        let k1 = sys.rhs(t, y);
+        let predicted = combine(y, dt, &[(1.0, &k1)]);
+        let k2 = sys.rhs(t + dt, &predicted);
+        *y = combine(y, dt, &[(0.5, &k1), (0.5, &k2)]);
+        StepOutcome {
+            rhs_evaluations: 2,
+            local_error_estimate: None,
+        }
+    }
+}

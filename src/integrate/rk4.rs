@@ -1,0 +1,61 @@
+//! RK4: the classical four-stage, 4th-order Runge–Kutta method.
+
+use super::{OdeSystem, StepOutcome, StepRule, combine};
+
+/// Classical Runge–Kutta (Kutta 1901; e.g. Hairer, Nørsett & Wanner 1993, Table II.1.1):
+///
+/// ```text
+/// k₁ = f(tₙ, yₙ)
+/// k₂ = f(tₙ + h/2, yₙ + h/2 k₁)
+/// k₃ = f(tₙ + h/2, yₙ + h/2 k₂)
+/// k₄ = f(tₙ + h,   yₙ + h k₃)
+/// yₙ₊₁ = yₙ + h/6 (k₁ + 2k₂ + 2k₃ + k₄)
+/// ```
+///
+/// Global error O(h⁴); 4 right-hand-side evaluations per step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Rk4;
+
+impl Rk4 {
+    /// One RK4 step given `k1 = f(t, y)` already evaluated (PCA's start-up reuses its stored
+    /// slope this way); makes 3 further evaluations.
+    pub(crate) fn advance_with_k1<const N: usize, S: OdeSystem<N>>(
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64; N],
+        dt: f64,
+        k1: &[f64; N],
+    ) {
+        let half = 0.5 * dt;
+        let k2 = sys.rhs(t + half, &combine(y, dt, &[(0.5, k1)]));
+        let k3 = sys.rhs(t + half, &combine(y, dt, &[(0.5, &k2)]));
+        let k4 = sys.rhs(t + dt, &combine(y, dt, &[(1.0, &k3)]));
+        *y = combine(
+            y,
+            dt,
+            &[
+                (1.0 / 6.0, k1),
+                (2.0 / 6.0, &k2),
+                (2.0 / 6.0, &k3),
+                (1.0 / 6.0, &k4),
+            ],
+        );
+    }
+}
+
+impl<const N: usize> StepRule<N> for Rk4 {
+    fn advance<S: OdeSystem<N>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64; N],
+        dt: f64,
+    ) -> StepOutcome {
+        let k1 = sys.rhs(t, y);
+        Rk4::advance_with_k1(sys, t, y, dt, &k1);
+        StepOutcome {
+            rhs_evaluations: 4,
+            local_error_estimate: None,
+        }
+    }
+}

@@ -1,0 +1,56 @@
+//! RKM: Runge–Kutta–Merson, five stages, 4th-order solution propagated.
+
+use super::{OdeSystem, StepOutcome, StepRule, combine, max_abs_diff};
+
+/// Runge–Kutta–Merson (Merson 1957; Hairer, Nørsett & Wanner 1993, §II.4, Table 4.1):
+///
+/// ```text
+/// k₁ = f(tₙ, yₙ)
+/// k₂ = f(tₙ + h/3, yₙ + h/3 k₁)
+/// k₃ = f(tₙ + h/3, yₙ + h/6 (k₁ + k₂))
+/// k₄ = f(tₙ + h/2, yₙ + h/8 (k₁ + 3k₃))
+/// k₅ = f(tₙ + h,   yₙ + h/2 (k₁ − 3k₃ + 4k₄))
+/// yₙ₊₁ = yₙ + h/6 (k₁ + 4k₄ + k₅)                       (4th order, propagated)
+/// ŷₙ₊₁ = yₙ + h/2 (k₁ − 3k₃ + 4k₄)                      (3rd order, = stage 5's argument)
+/// E    = (yₙ₊₁ − ŷₙ₊₁)/5 = h/30 (−2k₁ + 9k₃ − 8k₄ + k₅)  (Merson's error estimate)
+/// ```
+///
+/// Merson's estimate equals the leading local error exactly for linear constant-coefficient
+/// problems (both are h⁵λ⁵/720 for y' = λy) and is only a rough guide otherwise. Global error
+/// O(h⁴); 5 right-hand-side evaluations per step. The stability polynomial is
+/// `1 + z + z²/2 + z³/6 + z⁴/24 + z⁵/144`, so it is 4th order (not 5th) on linear problems too.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Rkm;
+
+impl<const N: usize> StepRule<N> for Rkm {
+    fn advance<S: OdeSystem<N>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64; N],
+        dt: f64,
+    ) -> StepOutcome {
+        let third = dt / 3.0;
+        let k1 = sys.rhs(t, y);
+        let k2 = sys.rhs(t + third, &combine(y, dt, &[(1.0 / 3.0, &k1)]));
+        let k3 = sys.rhs(
+            t + third,
+            &combine(y, dt, &[(1.0 / 6.0, &k1), (1.0 / 6.0, &k2)]),
+        );
+        let k4 = sys.rhs(
+            t + 0.5 * dt,
+            &combine(y, dt, &[(1.0 / 8.0, &k1), (3.0 / 8.0, &k3)]),
+        );
+        let third_order = combine(y, dt, &[(0.5, &k1), (-1.5, &k3), (2.0, &k4)]);
+        let k5 = sys.rhs(t + dt, &third_order);
+        *y = combine(
+            y,
+            dt,
+            &[(1.0 / 6.0, &k1), (4.0 / 6.0, &k4), (1.0 / 6.0, &k5)],
+        );
+        StepOutcome {
+            rhs_evaluations: 5,
+            local_error_estimate: Some(max_abs_diff(y, &third_order) / 5.0),
+        }
+    }
+}

@@ -1,0 +1,151 @@
+//! The names of the five fixed-step schemes, as case files and the command line spell them.
+
+use std::fmt;
+use std::str::FromStr;
+
+/// A fixed-step integration scheme (MODEL.md "Integrators").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Scheme {
+    /// Euler predictor, trapezoidal corrector (Heun's method).
+    Pce,
+    /// Adams–Bashforth 4 predictor, Adams–Moulton 4 corrector (PECE), started by RK4.
+    Pca,
+    /// Classical 4th-order Runge–Kutta.
+    Rk4,
+    /// Runge–Kutta–Merson, 5 stages, 4th-order solution.
+    Rkm,
+    /// Runge–Kutta–Fehlberg 4(5), 4th-order solution.
+    Rkf,
+}
+
+/// The allowed names, in [`Scheme::ALL`] order, for error messages.
+const ALLOWED_NAMES: &str = "pce, pca, rk4, rkm, rkf";
+
+impl Scheme {
+    /// Every scheme, in the order the seed lists them.
+    pub const ALL: [Scheme; 5] = [
+        Scheme::Pce,
+        Scheme::Pca,
+        Scheme::Rk4,
+        Scheme::Rkm,
+        Scheme::Rkf,
+    ];
+
+    /// The lowercase name used in case files, on the command line and in output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::Pce => "pce",
+            Scheme::Pca => "pca",
+            Scheme::Rk4 => "rk4",
+            Scheme::Rkm => "rkm",
+            Scheme::Rkf => "rkf",
+        }
+    }
+
+    /// Nominal global order of accuracy: the global error falls as `dtᵖ`.
+    pub fn order(self) -> u32 {
+        match self {
+            Scheme::Pce => 2,
+            Scheme::Pca | Scheme::Rk4 | Scheme::Rkm | Scheme::Rkf => 4,
+        }
+    }
+
+    /// Right-hand-side evaluations per step in steady operation (PCA after its RK4 start-up;
+    /// see [`crate::integrate::Pca`] for the start-up cost).
+    pub fn rhs_evaluations_per_step(self) -> u32 {
+        match self {
+            Scheme::Pce | Scheme::Pca => 2,
+            Scheme::Rk4 => 4,
+            Scheme::Rkm => 5,
+            Scheme::Rkf => 6,
+        }
+    }
+
+    /// One line for help texts.
+    pub fn description(self) -> &'static str {
+        match self {
+            Scheme::Pce => "Euler predictor + trapezoidal corrector (Heun), 2nd order, 2 f/step",
+            Scheme::Pca => {
+                "Adams-Bashforth-Moulton 4 predictor-corrector (PECE, RK4 start), 4th order, 2 f/step"
+            }
+            Scheme::Rk4 => "classical Runge-Kutta, 4th order, 4 f/step",
+            Scheme::Rkm => "Runge-Kutta-Merson, 4th order, 5 f/step",
+            Scheme::Rkf => "Runge-Kutta-Fehlberg 4(5), 4th-order solution, 6 f/step",
+        }
+    }
+}
+
+impl fmt::Display for Scheme {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A scheme name that is not one of [`Scheme::ALL`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown integrator \"{name}\": allowed {allowed}", allowed = ALLOWED_NAMES)]
+pub struct UnknownScheme {
+    /// The name as given.
+    pub name: String,
+}
+
+impl FromStr for Scheme {
+    type Err = UnknownScheme;
+
+    /// Parse a scheme name; ASCII case is ignored (`"RK4"` is `rk4`).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Scheme::ALL
+            .into_iter()
+            .find(|scheme| scheme.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| UnknownScheme { name: s.to_owned() })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_name_round_trips_through_from_str_display_and_serde() {
+        for scheme in Scheme::ALL {
+            assert_eq!(scheme.name().parse::<Scheme>().unwrap(), scheme);
+            assert_eq!(scheme.to_string(), scheme.name());
+            assert_eq!(
+                scheme.name().to_uppercase().parse::<Scheme>().unwrap(),
+                scheme
+            );
+            let json = serde_json::to_string(&scheme).unwrap();
+            assert_eq!(json, format!("\"{}\"", scheme.name()));
+            assert_eq!(serde_json::from_str::<Scheme>(&json).unwrap(), scheme);
+        }
+    }
+
+    #[test]
+    fn unknown_name_error_lists_the_allowed_names() {
+        let err = "rk5".parse::<Scheme>().unwrap_err();
+        assert_eq!(err.name, "rk5");
+        assert_eq!(
+            err.to_string(),
+            "unknown integrator \"rk5\": allowed pce, pca, rk4, rkm, rkf"
+        );
+        let listed: Vec<&str> = Scheme::ALL.iter().map(|s| s.name()).collect();
+        assert_eq!(
+            ALLOWED_NAMES,
+            listed.join(", "),
+            "message stays in step with ALL"
+        );
+    }
+
+    #[test]
+    fn nominal_orders_and_costs() {
+        // MODEL.md: Heun is 2nd order, the other four are 4th order.
+        let orders: Vec<u32> = Scheme::ALL.iter().map(|s| s.order()).collect();
+        assert_eq!(orders, [2, 4, 4, 4, 4]);
+        let costs: Vec<u32> = Scheme::ALL
+            .iter()
+            .map(|s| s.rhs_evaluations_per_step())
+            .collect();
+        assert_eq!(costs, [2, 2, 4, 5, 6]);
+    }
+}
