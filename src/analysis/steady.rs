@@ -1,0 +1,340 @@
+//! Steady-state detection from per-cycle metrics.
+//!
+//! Each encounter cycle contributes a small fixed set of N quantities (for example heave and
+//! pitch double amplitudes, CG and bow upward peaks), pushed in cycle order. Cycles are
+//! numbered by push order from 0.
+//!
+//! **What "changes by less than" compares.** The relative change of quantity q from cycle
+//! i − 1 to cycle i is
+//!
+//! ```text
+//! r_i(q) = |q_i − q_{i−1}| / max(|q_{i−1}|, abs_floor)
+//! ```
+//!
+//! i.e. the cycle-to-cycle change over the previous cycle's magnitude, that magnitude floored
+//! at `abs_floor` (in the quantity's units; the default suits quantities normalised to order
+//! one) so that a quantity near zero is judged by the absolute change `rel_tol · abs_floor`
+//! instead of an exploding ratio. Cycle i **agrees** with its predecessor when r_i(q) < rel_tol
+//! (strictly) for every quantity q.
+//!
+//! **Steady window.** The response is steady once K = `consecutive_cycles` consecutive cycles
+//! i = s+1, …, s+K each agree with their predecessor; the first such s is the start, and the
+//! window is the K + 1 cycles s, …, s+K (K cycle-to-cycle changes). Detection latches: the
+//! first window found is kept however later cycles behave.
+
+use std::ops::RangeInclusive;
+
+use super::error::AnalysisError;
+
+/// Parameters of the steadiness test (see the module documentation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteadyCriterion {
+    /// K, the number of consecutive agreeing cycle-to-cycle changes required (≥ 1).
+    pub consecutive_cycles: usize,
+    /// Relative tolerance on each cycle-to-cycle change (> 0).
+    pub rel_tol: f64,
+    /// Floor on the magnitude a change is divided by (> 0, in the quantities' units).
+    pub abs_floor: f64,
+}
+
+impl Default for SteadyCriterion {
+    /// K = 5 cycles, 0.5 % relative change, floor 10⁻³ (for normalised quantities of order 1).
+    fn default() -> Self {
+        Self {
+            consecutive_cycles: 5,
+            rel_tol: 0.005,
+            abs_floor: 1e-3,
+        }
+    }
+}
+
+impl SteadyCriterion {
+    /// Error unless K ≥ 1 and the tolerance and floor are finite and positive.
+    pub fn validate(&self) -> Result<(), AnalysisError> {
+        if self.consecutive_cycles == 0 {
+            return Err(AnalysisError::InvalidParameter {
+                name: "consecutive_cycles",
+                value: 0.0,
+                allowed: "≥ 1",
+            });
+        }
+        super::error::positive_param("rel_tol", self.rel_tol)?;
+        super::error::positive_param("abs_floor", self.abs_floor)?;
+        Ok(())
+    }
+}
+
+/// The cycles that form the steady window, both ends inclusive (K + 1 cycles).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SteadyWindow {
+    /// First cycle s of the window.
+    pub first_cycle: usize,
+    /// Last cycle s + K of the window (the one whose push made the response steady).
+    pub last_cycle: usize,
+}
+
+impl SteadyWindow {
+    /// The window's cycle indices.
+    pub fn cycles(&self) -> RangeInclusive<usize> {
+        self.first_cycle..=self.last_cycle
+    }
+}
+
+/// Incremental steady-state detector over N per-cycle quantities: push one cycle's metrics at
+/// a time and ask [`is_steady`](Self::is_steady), so a simulation can stop once steady.
+/// Constant memory, no allocation.
+#[derive(Debug, Clone)]
+pub struct SteadyDetector<const N: usize> {
+    criterion: SteadyCriterion,
+    previous: Option<[f64; N]>,
+    pushed: usize,
+    run: usize,
+    last_change: Option<f64>,
+    window: Option<SteadyWindow>,
+}
+
+impl<const N: usize> SteadyDetector<N> {
+    /// A detector with no cycles yet. Errors: as [`SteadyCriterion::validate`].
+    pub fn new(criterion: SteadyCriterion) -> Result<Self, AnalysisError> {
+        criterion.validate()?;
+        Ok(Self {
+            criterion,
+            previous: None,
+            pushed: 0,
+            run: 0,
+            last_change: None,
+            window: None,
+        })
+    }
+
+    /// Add the next cycle's metrics; returns [`is_steady`](Self::is_steady) afterwards.
+    ///
+    /// Errors: [`AnalysisError::NonFinite`] (field `"metrics"`, index of the quantity) for a
+    /// non-finite metric, which is rejected and leaves the detector unchanged.
+    pub fn push(&mut self, metrics: [f64; N]) -> Result<bool, AnalysisError> {
+        if let Some((index, &value)) = metrics.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(AnalysisError::NonFinite {
+                field: "metrics",
+                index,
+                value,
+            });
+        }
+        let cycle = self.pushed;
+        if let Some(previous) = self.previous {
+            let floor = self.criterion.abs_floor;
+            let change = previous
+                .iter()
+                .zip(&metrics)
+                .map(|(&p, &q)| (q - p).abs() / p.abs().max(floor))
+                .fold(0.0, f64::max);
+            self.last_change = Some(change);
+            self.run = if change < self.criterion.rel_tol {
+                self.run + 1
+            } else {
+                0
+            };
+        }
+        self.previous = Some(metrics);
+        self.pushed += 1;
+        let k = self.criterion.consecutive_cycles;
+        if self.window.is_none() && self.run >= k {
+            self.window = Some(SteadyWindow {
+                first_cycle: cycle - k,
+                last_cycle: cycle,
+            });
+        }
+        Ok(self.is_steady())
+    }
+
+    /// Whether a steady window has been found (latched).
+    pub fn is_steady(&self) -> bool {
+        self.window.is_some()
+    }
+
+    /// The first steady window, once found.
+    pub fn window(&self) -> Option<SteadyWindow> {
+        self.window
+    }
+
+    /// Number of cycles pushed so far.
+    pub fn cycles_pushed(&self) -> usize {
+        self.pushed
+    }
+
+    /// Largest relative change over the quantities between the last two cycles (for progress
+    /// reports), `None` before the second cycle.
+    pub fn last_relative_change(&self) -> Option<f64> {
+        self.last_change
+    }
+
+    /// Number of consecutive agreeing changes ending at the latest cycle.
+    pub fn agreeing_run(&self) -> usize {
+        self.run
+    }
+
+    /// The criterion in use.
+    pub fn criterion(&self) -> SteadyCriterion {
+        self.criterion
+    }
+}
+
+/// The first steady window of a whole record of per-cycle metrics (cycle i = `metrics[i]`), or
+/// `None` if the record never becomes steady. Errors: as [`SteadyDetector::new`] and
+/// [`SteadyDetector::push`].
+pub fn find_steady_window<const N: usize>(
+    metrics: &[[f64; N]],
+    criterion: SteadyCriterion,
+) -> Result<Option<SteadyWindow>, AnalysisError> {
+    let mut detector = SteadyDetector::<N>::new(criterion)?;
+    for m in metrics {
+        if detector.push(*m)? {
+            break;
+        }
+    }
+    Ok(detector.window())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::CycleTracker;
+    use std::f64::consts::TAU;
+
+    #[test]
+    fn decaying_oscillation_settles_at_the_closed_form_cycle() {
+        // x = (1 + e^(−t/τ)) sin(ωt), T = 2π/ω, cycle windows [iT, (i+1)T). To first order the
+        // cycle-i crest is 1 + e^(−(i+¼)T/τ) and trough −(1 + e^(−(i+¾)T/τ)). With q = e^(−T/τ):
+        //  double amplitude DA_i = 2 + G_i, G_i = (1 + √q) e^(−(i+¼)T/τ) = q G_{i−1}, so
+        //   r_i = G_{i−1}(1 − q)/(2 + G_{i−1}) < tol ⇔ (i − ¾) T/τ > ln((1+√q)(1−q−tol)/(2 tol));
+        //  crest M_i = 1 + F_i, F_i = e^(−(i+¼)T/τ), so
+        //   r_i = F_{i−1}(1 − q)/(1 + F_{i−1}) < tol ⇔ (i − ¾) T/τ > ln((1−q−tol)/tol).
+        // r_i decreases with i, so the first agreeing change is at i* = the larger of the two
+        // least integers, and the window starts at s = i* − 1.
+        //
+        // Why ±1 cycle: the closed form ignores the crest's shift by the envelope slope (a
+        // relative correction of order (1/(ωτ))² e^(−t/τ)) and the parabola refinement error;
+        // either can move a threshold crossing that lies near an integer by one cycle.
+        const CYCLE_TOLERANCE: usize = 1;
+        let (period, tau) = (1.0, 3.0);
+        let omega = TAU / period;
+        let criterion = SteadyCriterion::default();
+        let tol = criterion.rel_tol;
+        let q = (-period / tau).exp();
+        let least_i = |rhs: f64| ((tau / period) * rhs + 0.75).floor() as usize + 1;
+        let i_da = least_i(((1.0 + q.sqrt()) * (1.0 - q - tol) / (2.0 * tol)).ln());
+        let i_max = least_i(((1.0 - q - tol) / tol).ln());
+        let expected_start = i_da.max(i_max) - 1;
+
+        // Stream the signal sample by sample, as a simulation would, and stop when steady.
+        let h = period / 400.0;
+        let mut tracker = CycleTracker::new(0.0, period).unwrap();
+        let mut detector = SteadyDetector::<2>::new(criterion).unwrap();
+        let mut k = 0usize;
+        while !detector.is_steady() && k < 400 * 100 {
+            let t = k as f64 * h;
+            let x = (1.0 + (-t / tau).exp()) * (omega * t).sin();
+            if let Some(c) = tracker.push(t, x).unwrap() {
+                detector.push([c.double_amplitude(), c.max.value]).unwrap();
+            }
+            k += 1;
+        }
+        let window = detector
+            .window()
+            .expect("the decaying oscillation becomes steady");
+        assert!(
+            window.first_cycle.abs_diff(expected_start) <= CYCLE_TOLERANCE,
+            "detected {window:?}, closed form starts at {expected_start}"
+        );
+        assert_eq!(window.last_cycle - window.first_cycle, 5);
+        assert_eq!(detector.cycles_pushed(), window.last_cycle + 1);
+    }
+
+    #[test]
+    fn every_quantity_must_agree_and_detection_is_incremental() {
+        // q₁ constant; q₂ = 1 + 0.5^i. r_i(q₂) = 0.5^i/(1 + 0.5^(i−1)): 0.0077 at i = 7 (too big)
+        // and 0.0039 at i = 8 (< 0.005). So changes 8…12 agree: steady exactly when cycle 12
+        // arrives, window 7…12.
+        let mut d = SteadyDetector::<2>::new(SteadyCriterion::default()).unwrap();
+        for i in 0..12 {
+            assert!(!d.push([4.0, 1.0 + 0.5f64.powi(i)]).unwrap(), "cycle {i}");
+        }
+        assert!(d.push([4.0, 1.0 + 0.5f64.powi(12)]).unwrap());
+        assert_eq!(
+            d.window(),
+            Some(SteadyWindow {
+                first_cycle: 7,
+                last_cycle: 12
+            })
+        );
+        assert_eq!(d.window().unwrap().cycles().count(), 6);
+        // Latched: a later jump does not undo it.
+        assert!(d.push([40.0, 0.0]).unwrap());
+        assert_eq!(d.agreeing_run(), 0);
+    }
+
+    #[test]
+    fn change_is_measured_against_the_previous_cycle() {
+        // 1 → 1.00502 is a change of 0.502 % of the previous value (disagrees with 0.5 %) but
+        // 0.4995 % of the new one; the criterion divides by the previous magnitude.
+        let mut d = SteadyDetector::<1>::new(SteadyCriterion::default()).unwrap();
+        d.push([1.0]).unwrap();
+        d.push([1.00502]).unwrap();
+        assert_eq!(d.agreeing_run(), 0);
+        // Named: the ratio is formed from two values near 1, exact to a few ulps.
+        const RATIO_TOL: f64 = 1e-12;
+        assert!((d.last_relative_change().unwrap() - 0.00502).abs() < RATIO_TOL);
+        d.push([1.00502 * (1.0 - 0.00499)]).unwrap();
+        assert_eq!(d.agreeing_run(), 1);
+    }
+
+    #[test]
+    fn floor_guards_quantities_near_zero() {
+        // q_i = 10⁻⁶ (−1)^i: the change 2·10⁻⁶ is 200 % of |q| but 0.2 % of a 10⁻³ floor.
+        let metrics: Vec<[f64; 1]> = (0..10).map(|i| [1e-6 * (-1f64).powi(i)]).collect();
+        let floored = find_steady_window(&metrics, SteadyCriterion::default()).unwrap();
+        assert_eq!(
+            floored,
+            Some(SteadyWindow {
+                first_cycle: 0,
+                last_cycle: 5
+            })
+        );
+        let unfloored = SteadyCriterion {
+            abs_floor: 1e-9,
+            ..SteadyCriterion::default()
+        };
+        assert_eq!(find_steady_window(&metrics, unfloored).unwrap(), None);
+    }
+
+    #[test]
+    fn bad_input_is_rejected_without_changing_state() {
+        let mut d = SteadyDetector::<2>::new(SteadyCriterion::default()).unwrap();
+        d.push([1.0, 1.0]).unwrap();
+        assert!(matches!(
+            d.push([1.0, f64::NAN]),
+            Err(AnalysisError::NonFinite { index: 1, .. })
+        ));
+        assert_eq!(d.cycles_pushed(), 1);
+        assert_eq!(d.last_relative_change(), None);
+        for bad in [
+            SteadyCriterion {
+                consecutive_cycles: 0,
+                ..SteadyCriterion::default()
+            },
+            SteadyCriterion {
+                rel_tol: 0.0,
+                ..SteadyCriterion::default()
+            },
+            SteadyCriterion {
+                abs_floor: f64::NAN,
+                ..SteadyCriterion::default()
+            },
+        ] {
+            assert!(SteadyDetector::<1>::new(bad).is_err());
+        }
+        assert_eq!(
+            find_steady_window::<3>(&[], SteadyCriterion::default()),
+            Ok(None)
+        );
+    }
+}
