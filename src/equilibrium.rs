@@ -39,12 +39,19 @@ pub struct SteadyAttitude {
 /// Why no steady attitude was found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EquilibriumError {
-    #[error("no heave balances the weight at trim {trim_deg:.2}° (searched down to {depth_m:.3} m)")]
+    #[error(
+        "no heave balances the weight at trim {trim_deg:.2}° (searched down to {depth_m:.3} m)"
+    )]
     NoHeaveBalance { trim_deg: f64, depth_m: f64 },
     #[error(
         "no trim between {lo_deg}° and {hi_deg}° balances the pitch moment (moment {m_lo_n_m:.4} N m at the low end, {m_hi_n_m:.4} N m at the high end)"
     )]
-    NoTrimBalance { lo_deg: f64, hi_deg: f64, m_lo_n_m: f64, m_hi_n_m: f64 },
+    NoTrimBalance {
+        lo_deg: f64,
+        hi_deg: f64,
+        m_lo_n_m: f64,
+        m_hi_n_m: f64,
+    },
 }
 
 /// Trim search range (deg): covers a hull at rest (a few degrees either way) and any planing
@@ -64,7 +71,10 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
         let z = balance_heave(&calm, theta)?;
         Ok(calm.evaluate(0.0, &[z, theta, 0.0, 0.0]).r_theta_n_m)
     };
-    let (lo, hi) = (TRIM_SEARCH_DEG.0.to_radians(), TRIM_SEARCH_DEG.1.to_radians());
+    let (lo, hi) = (
+        TRIM_SEARCH_DEG.0.to_radians(),
+        TRIM_SEARCH_DEG.1.to_radians(),
+    );
     let step = TRIM_SCAN_STEP_DEG.to_radians();
     let m_lo = moment(lo)?;
     let (mut a, mut fa) = (lo, m_lo);
@@ -105,7 +115,10 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
     let theta = theta.expect("bracket straddles zero");
     let z = balance_heave(&calm, theta)?;
     Ok(SteadyAttitude {
-        attitude: Attitude { heave_m: z, trim_rad: theta },
+        attitude: Attitude {
+            heave_m: z,
+            trim_rad: theta,
+        },
         evaluation: calm.evaluate(0.0, &[z, theta, 0.0, 0.0]),
     })
 }
@@ -125,7 +138,12 @@ pub fn balance_heave(model: &PlaningModel, theta: f64) -> Result<f64, Equilibriu
     for _ in 0..40 {
         let fz = r(z_dry + depth);
         if fz <= 0.0 {
-            found = Some(Bracket { a: z_dry, fa: f_dry, b: z_dry + depth, fb: fz });
+            found = Some(Bracket {
+                a: z_dry,
+                fa: f_dry,
+                b: z_dry + depth,
+                fb: fz,
+            });
             break;
         }
         depth *= 1.6;
@@ -191,18 +209,31 @@ pub fn calm_stability(
     let mut calm = model.with_wave(Wave::Calm);
     let steps = (settings.duration_s / settings.dt_s).round() as u64;
     let window_start = 0.75 * settings.duration_s;
-    let y0: State = [start.heave_m, start.trim_rad + settings.disturbance_rad, 0.0, 0.0];
+    let y0: State = [
+        start.heave_m,
+        start.trim_rad + settings.disturbance_rad,
+        0.0,
+        0.0,
+    ];
     let mut t_w = Vec::with_capacity((steps / 4 + 2) as usize);
     let mut z_w = Vec::with_capacity(t_w.capacity());
     let mut p_w = Vec::with_capacity(t_w.capacity());
-    march(&mut calm, settings.scheme, settings.dt_s, 0.0, y0, steps, |s| {
-        if s.t_s >= window_start {
-            t_w.push(s.t_s);
-            z_w.push(s.state[HEAVE]);
-            p_w.push(s.state[PITCH]);
-        }
-        ControlFlow::Continue(())
-    })?;
+    march(
+        &mut calm,
+        settings.scheme,
+        settings.dt_s,
+        0.0,
+        y0,
+        steps,
+        |s| {
+            if s.t_s >= window_start {
+                t_w.push(s.t_s);
+                z_w.push(s.state[HEAVE]);
+                p_w.push(s.state[PITCH]);
+            }
+            ControlFlow::Continue(())
+        },
+    )?;
     let (p_min, p_max) = min_max(&p_w);
     let (z_min, z_max) = min_max(&z_w);
     let p_mean = mean(&p_w);
@@ -212,14 +243,20 @@ pub fn calm_stability(
         pitch_double_amplitude_rad: pitch_da,
         heave_double_amplitude_m: z_max - z_min,
         period_s: mean_crossing_period(&t_w, &p_w, p_mean),
-        settled: Attitude { heave_m: mean(&z_w), trim_rad: p_mean },
+        settled: Attitude {
+            heave_m: mean(&z_w),
+            trim_rad: p_mean,
+        },
         threshold_rad: settings.threshold_rad,
         duration_s: settings.duration_s,
     })
 }
 
 fn min_max(x: &[f64]) -> (f64, f64) {
-    x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)))
+    x.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        })
 }
 
 fn mean(x: &[f64]) -> f64 {

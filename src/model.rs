@@ -158,8 +158,12 @@ mod tests {
 
     #[test]
     fn options_read_from_toml_with_defaults() {
-        let o: ModelOptions = toml::from_str("added_mass_coefficient = 1.0\nexit_rule = true").unwrap();
-        assert_eq!(o.added_mass_coefficient, AddedMassCoefficient::Constant(1.0));
+        let o: ModelOptions =
+            toml::from_str("added_mass_coefficient = 1.0\nexit_rule = true").unwrap();
+        assert_eq!(
+            o.added_mass_coefficient,
+            AddedMassCoefficient::Constant(1.0)
+        );
         assert!(o.exit_rule);
         assert_eq!(o.crossflow_drag_coefficient, 1.33);
         let e = toml::from_str::<ModelOptions>("added_mass_coefficient = \"wagner\"").unwrap_err();

@@ -14,8 +14,18 @@ pub struct Bracket {
 
 /// Find x in the bracket with |b − a| ≤ `x_tol`, or f(x) = 0. Returns `None` when the end
 /// values do not straddle zero.
-pub fn find_root(mut f: impl FnMut(f64) -> f64, br: Bracket, x_tol: f64, max_iter: usize) -> Option<f64> {
-    let Bracket { mut a, mut fa, mut b, mut fb } = br;
+pub fn find_root(
+    mut f: impl FnMut(f64) -> f64,
+    br: Bracket,
+    x_tol: f64,
+    max_iter: usize,
+) -> Option<f64> {
+    let Bracket {
+        mut a,
+        mut fa,
+        mut b,
+        mut fb,
+    } = br;
     if fa == 0.0 {
         return Some(a);
     }
@@ -66,12 +76,47 @@ mod tests {
 
     #[test]
     fn finds_a_smooth_root_and_a_jump() {
-        let r = find_root(|x| x * x - 2.0, Bracket { a: 0.0, fa: -2.0, b: 2.0, fb: 2.0 }, 1e-13, 200).unwrap();
+        let r = find_root(
+            |x| x * x - 2.0,
+            Bracket {
+                a: 0.0,
+                fa: -2.0,
+                b: 2.0,
+                fb: 2.0,
+            },
+            1e-13,
+            200,
+        )
+        .unwrap();
         assert!((r - 2f64.sqrt()).abs() < 1e-12);
         // A step from −1 to +1 at x = 0.3: the bracket closes on the step.
         let step = |x: f64| if x < 0.3 { -1.0 } else { 1.0 };
-        let r = find_root(step, Bracket { a: 0.0, fa: -1.0, b: 1.0, fb: 1.0 }, 1e-10, 200).unwrap();
+        let r = find_root(
+            step,
+            Bracket {
+                a: 0.0,
+                fa: -1.0,
+                b: 1.0,
+                fb: 1.0,
+            },
+            1e-10,
+            200,
+        )
+        .unwrap();
         assert!((r - 0.3).abs() < 1e-9);
-        assert!(find_root(|x| x, Bracket { a: 1.0, fa: 1.0, b: 2.0, fb: 2.0 }, 1e-9, 10).is_none());
+        assert!(
+            find_root(
+                |x| x,
+                Bracket {
+                    a: 1.0,
+                    fa: 1.0,
+                    b: 2.0,
+                    fb: 2.0
+                },
+                1e-9,
+                10
+            )
+            .is_none()
+        );
     }
 }

@@ -5,7 +5,7 @@
 use crate::analysis::{AnalysisError, ExtremaStatistics, PeakStatistics, Series};
 use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::equilibrium::{
-    Attitude, EquilibriumError, Stability, StabilitySettings, SteadyAttitude, calm_stability, steady_attitude,
+    EquilibriumError, Stability, StabilitySettings, SteadyAttitude, calm_stability, steady_attitude,
 };
 use crate::io::case::Case;
 use crate::model::ModelOptions;
@@ -26,8 +26,14 @@ pub enum RunError {
     March(#[from] MarchError),
     #[error("response analysis: {0}")]
     Analysis(#[from] AnalysisError),
-    #[error("duration {duration_s:.2} s leaves {cycles} whole encounter cycles after the ramp; need at least {needed}: raise numerics.duration_s")]
-    TooShort { duration_s: f64, cycles: usize, needed: usize },
+    #[error(
+        "duration {duration_s:.2} s leaves {cycles} whole encounter cycles after the ramp; need at least {needed}: raise numerics.duration_s"
+    )]
+    TooShort {
+        duration_s: f64,
+        cycles: usize,
+        needed: usize,
+    },
 }
 
 /// The calm-water running condition.
@@ -155,7 +161,9 @@ pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
 }
 
 /// The steady calm attitude of a case, its report against the hull at rest, and its stability.
-pub fn calm_condition(case: &Case) -> Result<(SteadyAttitude, EquilibriumReport, Stability), RunError> {
+pub fn calm_condition(
+    case: &Case,
+) -> Result<(SteadyAttitude, EquilibriumReport, Stability), RunError> {
     let model = model_of(case);
     let rest = rest_attitude(case).map_err(RunError::Rest)?;
     let eq = steady_attitude(&model)?;
@@ -226,14 +234,20 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
         let y = s.state;
         let cg_up = -e.z_ddot_m_s2 / g;
         let bow_up = -PlaningModel::station_acceleration_m_s2(bow_x, y[PITCH], e) / g;
-        let zeta = wave.at(case.speed_m_s * s.t_s, s.t_s, crate::waves::ramp(s.t_s, ramp_s)).elevation_m;
+        let zeta = wave
+            .at(
+                case.speed_m_s * s.t_s,
+                s.t_s,
+                crate::waves::ramp(s.t_s, ramp_s),
+            )
+            .elevation_m;
         signals.t_s.push(s.t_s);
         signals.heave_up_m.push(z_eq - y[HEAVE]);
         signals.pitch_rad.push(y[PITCH]);
         signals.cg_accel_g.push(cg_up);
         signals.bow_accel_g.push(bow_up);
         signals.wave_at_cg_m.push(zeta);
-        if step % n.output_every_steps == 0 {
+        if step.is_multiple_of(n.output_every_steps) {
             history.push(HistoryRow {
                 t_s: s.t_s,
                 heave_m: z_eq - y[HEAVE],
@@ -257,7 +271,13 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
     })?;
     let response = match case.wave {
         Wave::Calm => None,
-        Wave::Regular(w) => Some(response_of(&signals, &w, case.speed_m_s, ramp_s, n.duration_s)?),
+        Wave::Regular(w) => Some(response_of(
+            &signals,
+            &w,
+            case.speed_m_s,
+            ramp_s,
+            n.duration_s,
+        )?),
     };
     Ok(RunResult {
         case: case.clone(),
@@ -285,7 +305,11 @@ fn response_of(
     let available = (end - ramp_s).max(0.0);
     let cycles = ((0.5 * available) / period).floor() as usize;
     if cycles < MIN_RESPONSE_CYCLES {
-        return Err(RunError::TooShort { duration_s, cycles, needed: MIN_RESPONSE_CYCLES });
+        return Err(RunError::TooShort {
+            duration_s,
+            cycles,
+            needed: MIN_RESPONSE_CYCLES,
+        });
     }
     // Start so that `cycles` whole windows end just before the last sample.
     let t0 = end - cycles as f64 * period - 1e-9 * period;
@@ -307,9 +331,4 @@ fn response_of(
         window_end_s: end,
         cycles: cg.count,
     })
-}
-
-/// The attitude a march ended in, for reporting.
-pub fn attitude_of(y: &State) -> Attitude {
-    Attitude { heave_m: y[HEAVE], trim_rad: y[PITCH] }
 }

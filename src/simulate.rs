@@ -68,7 +68,13 @@ pub fn march(
     let e0 = model.evaluate(t0_s, &y);
     stats.diagnostic_evaluations += 1;
     check(t0_s, &y, &e0)?;
-    if observer(&Sample { t_s: t0_s, state: &y, evaluation: &e0 }).is_break() {
+    if observer(&Sample {
+        t_s: t0_s,
+        state: &y,
+        evaluation: &e0,
+    })
+    .is_break()
+    {
         return Ok((y, stats));
     }
     for i in 0..steps {
@@ -79,7 +85,13 @@ pub fn march(
         let e = model.evaluate(t_new, &y);
         stats.diagnostic_evaluations += 1;
         check(t_new, &y, &e)?;
-        if observer(&Sample { t_s: t_new, state: &y, evaluation: &e }).is_break() {
+        if observer(&Sample {
+            t_s: t_new,
+            state: &y,
+            evaluation: &e,
+        })
+        .is_break()
+        {
             break;
         }
     }
@@ -88,14 +100,26 @@ pub fn march(
 }
 
 fn check(t_s: f64, y: &State, e: &Evaluation) -> Result<(), MarchError> {
-    if !y.iter().all(|v| v.is_finite()) || !e.z_ddot_m_s2.is_finite() || !e.theta_ddot_rad_s2.is_finite() {
-        return Err(MarchError::NonFinite { time_s: t_s, state: *y });
+    if !y.iter().all(|v| v.is_finite())
+        || !e.z_ddot_m_s2.is_finite()
+        || !e.theta_ddot_rad_s2.is_finite()
+    {
+        return Err(MarchError::NonFinite {
+            time_s: t_s,
+            state: *y,
+        });
     }
     if y[PITCH].abs() > MAX_TRIM_RAD {
-        return Err(MarchError::TrimDiverged { time_s: t_s, state: *y });
+        return Err(MarchError::TrimDiverged {
+            time_s: t_s,
+            state: *y,
+        });
     }
     if e.integrals.wetted_keel_m <= 0.0 {
-        return Err(MarchError::LeftWater { time_s: t_s, state: *y });
+        return Err(MarchError::LeftWater {
+            time_s: t_s,
+            state: *y,
+        });
     }
     Ok(())
 }

@@ -11,7 +11,11 @@ use std::path::PathBuf;
 #[derive(Args, Debug, Clone)]
 pub struct CaseArgs {
     /// Case file (TOML); see examples/.
-    #[arg(value_name = "CASE.toml", required_unless_present = "preset", conflicts_with = "preset")]
+    #[arg(
+        value_name = "CASE.toml",
+        required_unless_present = "preset",
+        conflicts_with = "preset"
+    )]
     pub case: Option<PathBuf>,
     /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m.
     #[arg(long, value_name = "NAME")]
@@ -51,10 +55,16 @@ impl CaseArgs {
             (None, None) => unreachable!("clap requires a case or a preset"),
         };
         if let Some(v) = self.speed_m_s {
-            f.speed = SpeedSpec { speed_m_s: Some(v), ..SpeedSpec::default() };
+            f.speed = SpeedSpec {
+                speed_m_s: Some(v),
+                ..SpeedSpec::default()
+            };
         }
         if let Some(r) = self.v_over_sqrt_l {
-            f.speed = SpeedSpec { v_over_sqrt_l: Some(r), ..SpeedSpec::default() };
+            f.speed = SpeedSpec {
+                v_over_sqrt_l: Some(r),
+                ..SpeedSpec::default()
+            };
         }
         match (&mut f.wave, self.h_over_b, self.lambda_over_l) {
             (None, Some(h), Some(l)) => f.wave = Some(presets::regular_wave(h, l)),

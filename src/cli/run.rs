@@ -21,7 +21,10 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let file = args.case.case_file()?;
     let case = file.resolve()?;
     let result = run_case(&case)?;
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&case.name));
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(&case.name));
     create_dir(&out)?;
     write_csv(&out.join("history.csv"), &result.history)?;
     let summary = RunSummary::new(&file, &result);
@@ -54,12 +57,17 @@ fn print_summary(s: &RunSummary) {
         e.wetted_keel_m
     );
     if e.stable {
-        println!("stable: the calm run settles at trim {:.3}°", e.settled_trim_deg);
+        println!(
+            "stable: the calm run settles at trim {:.3}°",
+            e.settled_trim_deg
+        );
     } else {
         println!(
             "UNSTABLE: the calm run porpoises, pitch double amplitude {:.3}°{}",
             e.pitch_double_amplitude_deg,
-            e.oscillation_period_s.map(|p| format!(", period {p:.3} s")).unwrap_or_default()
+            e.oscillation_period_s
+                .map(|p| format!(", period {p:.3} s"))
+                .unwrap_or_default()
         );
     }
     if let Some(r) = &s.response {
@@ -68,5 +76,8 @@ fn print_summary(s: &RunSummary) {
             r.heave_rao, r.pitch_rao, r.cg_accel_g, r.bow_accel_g, r.cycles
         );
     }
-    println!("{} steps, {} rhs evaluations, {:.3} s wall", s.steps, s.rhs_evaluations, s.wall_time_s);
+    println!(
+        "{} steps, {} rhs evaluations, {:.3} s wall",
+        s.steps, s.rhs_evaluations, s.wall_time_s
+    );
 }

@@ -18,7 +18,14 @@ pub struct MassMatrix {
 
 impl MassMatrix {
     /// The matrix for mass M, inertia I_yy, the integrals C_A, C_D, C_N and cos θ.
-    pub fn new(mass_kg: f64, inertia_kg_m2: f64, c_a: f64, c_d: f64, c_n: f64, cos_theta: f64) -> Self {
+    pub fn new(
+        mass_kg: f64,
+        inertia_kg_m2: f64,
+        c_a: f64,
+        c_d: f64,
+        c_n: f64,
+        cos_theta: f64,
+    ) -> Self {
         Self {
             a: mass_kg + c_a * cos_theta * cos_theta,
             b: -c_d * cos_theta,

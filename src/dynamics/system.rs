@@ -14,7 +14,9 @@ use super::mass_matrix::MassMatrix;
 use crate::hull::PrismaticHull;
 use crate::integrate::OdeSystem;
 use crate::model::ModelOptions;
-use crate::strip::{ForceIntegrals, Instant, Quadrature, TransomCorrection, UniformStrips, integrate};
+use crate::strip::{
+    ForceIntegrals, Instant, Quadrature, TransomCorrection, UniformStrips, integrate,
+};
 use crate::water::Water;
 use crate::waves::{Wave, ramp};
 
@@ -175,12 +177,20 @@ impl PlaningModel {
     #[inline]
     pub fn derivative(&self, t_s: f64, y: &State) -> State {
         let e = self.evaluate(t_s, y);
-        [y[HEAVE_VEL], y[PITCH_RATE], e.z_ddot_m_s2, e.theta_ddot_rad_s2]
+        [
+            y[HEAVE_VEL],
+            y[PITCH_RATE],
+            e.z_ddot_m_s2,
+            e.theta_ddot_rad_s2,
+        ]
     }
 
     /// The same model in another sea (the quadrature and its C_tr are kept).
     pub fn with_wave(&self, wave: Wave) -> Self {
-        Self { wave, ..self.clone() }
+        Self {
+            wave,
+            ..self.clone()
+        }
     }
 
     /// Vertical acceleration (m/s², down) of body station x' from z̈ and θ̈:

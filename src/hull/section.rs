@@ -99,7 +99,10 @@ mod tests {
         let hc = s.chine_height_m;
         let below = s.area_m2(hc * (1.0 - 1e-12));
         let at = s.area_m2(hc);
-        assert!((below - at).abs() < 1e-12, "area jumps at the chine: {below} vs {at}");
+        assert!(
+            (below - at).abs() < 1e-12,
+            "area jumps at the chine: {below} vs {at}"
+        );
         let dh = 0.01;
         assert!((s.area_m2(hc + dh) - at - 0.23 * dh).abs() < ROUND_OFF);
         assert_eq!(s.half_beam_wetted_m(hc + dh), 0.115);

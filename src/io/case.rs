@@ -20,18 +20,29 @@ pub const MIN_SECTIONS: usize = 2;
 #[derive(Debug, thiserror::Error)]
 pub enum CaseError {
     #[error("cannot read case file {path}: {source}")]
-    Read { path: PathBuf, source: std::io::Error },
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("case file {path}: {message}")]
     Parse { path: PathBuf, message: String },
     #[error("{field} = {value}: allowed {allowed}")]
-    Invalid { field: String, value: String, allowed: String },
+    Invalid {
+        field: String,
+        value: String,
+        allowed: String,
+    },
     #[error("unknown preset \"{name}\": allowed {allowed}")]
     UnknownPreset { name: String, allowed: String },
 }
 
 impl CaseError {
     fn invalid(field: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
-        CaseError::Invalid { field: field.to_owned(), value: value.to_string(), allowed: allowed.into() }
+        CaseError::Invalid {
+            field: field.to_owned(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
     }
 }
 
@@ -181,13 +192,19 @@ impl Case {
 impl CaseFile {
     /// Read and parse a case file (not yet validated).
     pub fn read(path: &Path) -> Result<Self, CaseError> {
-        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read { path: path.to_owned(), source })?;
+        let text = std::fs::read_to_string(path).map_err(|source| CaseError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
         Self::parse(&text, path)
     }
 
     /// Parse case-file text; `path` names it in errors.
     pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
-        toml::from_str(text).map_err(|e| CaseError::Parse { path: path.to_owned(), message: e.to_string() })
+        toml::from_str(text).map_err(|e| CaseError::Parse {
+            path: path.to_owned(),
+            message: e.to_string(),
+        })
     }
 
     /// The case file as TOML text.
@@ -206,13 +223,20 @@ impl CaseFile {
         positive("hull.length_m", h.length_m)?;
         positive("hull.beam_m", h.beam_m)?;
         if !(h.deadrise_deg > 0.0 && h.deadrise_deg < 60.0) {
-            return Err(CaseError::invalid("hull.deadrise_deg", h.deadrise_deg, "between 0 and 60 (exclusive)"));
+            return Err(CaseError::invalid(
+                "hull.deadrise_deg",
+                h.deadrise_deg,
+                "between 0 and 60 (exclusive)",
+            ));
         }
         if !(h.lcg_from_transom_m > 0.0 && h.lcg_from_transom_m < h.length_m) {
             return Err(CaseError::invalid(
                 "hull.lcg_from_transom_m",
                 h.lcg_from_transom_m,
-                format!("inside the hull, between 0 and hull.length_m = {} (exclusive)", h.length_m),
+                format!(
+                    "inside the hull, between 0 and hull.length_m = {} (exclusive)",
+                    h.length_m
+                ),
             ));
         }
         finite("hull.vcg_m", h.vcg_m)?;
@@ -221,10 +245,18 @@ impl CaseFile {
             (Some(m), None) => positive("hull.mass_kg", m)?,
             (None, Some(v)) => positive("hull.displacement_m3", v)? * w.density_kg_m3,
             (Some(_), Some(_)) => {
-                return Err(CaseError::invalid("hull.mass_kg", "given with hull.displacement_m3", "exactly one of the two"));
+                return Err(CaseError::invalid(
+                    "hull.mass_kg",
+                    "given with hull.displacement_m3",
+                    "exactly one of the two",
+                ));
             }
             (None, None) => {
-                return Err(CaseError::invalid("hull.mass_kg", "missing", "exactly one of hull.mass_kg and hull.displacement_m3"));
+                return Err(CaseError::invalid(
+                    "hull.mass_kg",
+                    "missing",
+                    "exactly one of hull.mass_kg and hull.displacement_m3",
+                ));
             }
         };
         let hull = PrismaticHull {
@@ -240,14 +272,24 @@ impl CaseFile {
         let s = &self.speed;
         let speed_m_s = match (s.speed_m_s, s.v_over_sqrt_l, s.beam_froude) {
             (Some(v), None, None) => positive("speed.speed_m_s", v)?,
-            (None, Some(r), None) => units::speed_from_v_over_sqrt_l(positive("speed.v_over_sqrt_l", r)?, h.length_m),
-            (None, None, Some(c)) => {
-                units::speed_from_beam_froude(positive("speed.beam_froude", c)?, h.beam_m, w.gravity_m_s2)
+            (None, Some(r), None) => {
+                units::speed_from_v_over_sqrt_l(positive("speed.v_over_sqrt_l", r)?, h.length_m)
             }
+            (None, None, Some(c)) => units::speed_from_beam_froude(
+                positive("speed.beam_froude", c)?,
+                h.beam_m,
+                w.gravity_m_s2,
+            ),
             _ => {
                 return Err(CaseError::invalid(
                     "speed",
-                    format!("{} keys given", [s.speed_m_s, s.v_over_sqrt_l, s.beam_froude].iter().flatten().count()),
+                    format!(
+                        "{} keys given",
+                        [s.speed_m_s, s.v_over_sqrt_l, s.beam_froude]
+                            .iter()
+                            .flatten()
+                            .count()
+                    ),
                     "exactly one of speed_m_s, v_over_sqrt_l, beam_froude",
                 ));
             }
@@ -260,20 +302,31 @@ impl CaseFile {
                     (Some(hm), None) => positive("wave.height_m", hm)?,
                     (None, Some(r)) => positive("wave.height_over_beam", r)? * h.beam_m,
                     _ => {
-                        return Err(CaseError::invalid("wave.height_m", "none or both of height_m, height_over_beam", "exactly one of the two"));
+                        return Err(CaseError::invalid(
+                            "wave.height_m",
+                            "none or both of height_m, height_over_beam",
+                            "exactly one of the two",
+                        ));
                     }
                 };
                 let length_m = match (ws.length_m, ws.length_over_hull) {
                     (Some(l), None) => positive("wave.length_m", l)?,
                     (None, Some(r)) => positive("wave.length_over_hull", r)? * h.length_m,
                     _ => {
-                        return Err(CaseError::invalid("wave.length_m", "none or both of length_m, length_over_hull", "exactly one of the two"));
+                        return Err(CaseError::invalid(
+                            "wave.length_m",
+                            "none or both of length_m, length_over_hull",
+                            "exactly one of the two",
+                        ));
                     }
                 };
                 if height_m / length_m > MAX_WAVE_STEEPNESS {
                     return Err(CaseError::invalid(
                         "wave.height_m",
-                        format!("{height_m:.4} m over length {length_m:.4} m (H/λ = {:.4})", height_m / length_m),
+                        format!(
+                            "{height_m:.4} m over length {length_m:.4} m (H/λ = {:.4})",
+                            height_m / length_m
+                        ),
                         "H/λ at most 1/7 = 0.1429 (breaking limit)",
                     ));
                 }
@@ -284,11 +337,19 @@ impl CaseFile {
         let n = &self.numerics;
         positive("numerics.dt_s", n.dt_s)?;
         if n.sections < MIN_SECTIONS {
-            return Err(CaseError::invalid("numerics.sections", n.sections, format!("at least {MIN_SECTIONS}")));
+            return Err(CaseError::invalid(
+                "numerics.sections",
+                n.sections,
+                format!("at least {MIN_SECTIONS}"),
+            ));
         }
         positive("numerics.output_interval_s", n.output_interval_s)?;
         if !(n.ramp_periods >= 0.0 && n.ramp_periods.is_finite()) {
-            return Err(CaseError::invalid("numerics.ramp_periods", n.ramp_periods, "a finite number ≥ 0"));
+            return Err(CaseError::invalid(
+                "numerics.ramp_periods",
+                n.ramp_periods,
+                "a finite number ≥ 0",
+            ));
         }
         let period_s = wave.regular().map(|rw| rw.encounter_period_s(speed_m_s));
         let ramp_s = period_s.map_or(0.0, |p| n.ramp_periods * p);
@@ -297,7 +358,11 @@ impl CaseFile {
             None => period_s.map_or(10.0, |p| (ramp_s + 20.0 * p).max(10.0)),
         };
         if n.dt_s > duration_s {
-            return Err(CaseError::invalid("numerics.dt_s", n.dt_s, format!("at most numerics.duration_s = {duration_s}")));
+            return Err(CaseError::invalid(
+                "numerics.dt_s",
+                n.dt_s,
+                format!("at most numerics.duration_s = {duration_s}"),
+            ));
         }
         let output_every_steps = ((n.output_interval_s / n.dt_s).round() as u64).max(1);
 
@@ -305,7 +370,10 @@ impl CaseFile {
         if let AddedMassCoefficient::Constant(c) = m.added_mass_coefficient {
             positive("model.added_mass_coefficient", c)?;
         }
-        non_negative("model.crossflow_drag_coefficient", m.crossflow_drag_coefficient)?;
+        non_negative(
+            "model.crossflow_drag_coefficient",
+            m.crossflow_drag_coefficient,
+        )?;
         non_negative("model.buoyancy_factor", m.buoyancy_factor)?;
         non_negative("model.roughness_allowance", m.roughness_allowance)?;
 
@@ -331,13 +399,25 @@ impl CaseFile {
 }
 
 fn finite(field: &str, v: f64) -> Result<f64, CaseError> {
-    if v.is_finite() { Ok(v) } else { Err(CaseError::invalid(field, v, "a finite number")) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(CaseError::invalid(field, v, "a finite number"))
+    }
 }
 
 fn positive(field: &str, v: f64) -> Result<f64, CaseError> {
-    if v > 0.0 && v.is_finite() { Ok(v) } else { Err(CaseError::invalid(field, v, "a finite number > 0")) }
+    if v > 0.0 && v.is_finite() {
+        Ok(v)
+    } else {
+        Err(CaseError::invalid(field, v, "a finite number > 0"))
+    }
 }
 
 fn non_negative(field: &str, v: f64) -> Result<f64, CaseError> {
-    if v >= 0.0 && v.is_finite() { Ok(v) } else { Err(CaseError::invalid(field, v, "a finite number ≥ 0")) }
+    if v >= 0.0 && v.is_finite() {
+        Ok(v)
+    } else {
+        Err(CaseError::invalid(field, v, "a finite number ≥ 0"))
+    }
 }

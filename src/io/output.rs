@@ -9,13 +9,19 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
     #[error("cannot write {path}: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("cannot encode {path}: {message}")]
     Encode { path: PathBuf, message: String },
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
-    move |source| OutputError::Io { path: path.to_owned(), source }
+    move |source| OutputError::Io {
+        path: path.to_owned(),
+        source,
+    }
 }
 
 /// CSV text of `rows` with a header from the field names.
@@ -30,14 +36,19 @@ pub fn csv_string<T: Serialize>(rows: &[T]) -> Result<String, String> {
 
 /// Write `rows` as CSV to `path`, atomically.
 pub fn write_csv<T: Serialize>(path: &Path, rows: &[T]) -> Result<(), OutputError> {
-    let text = csv_string(rows).map_err(|message| OutputError::Encode { path: path.to_owned(), message })?;
+    let text = csv_string(rows).map_err(|message| OutputError::Encode {
+        path: path.to_owned(),
+        message,
+    })?;
     write_atomic(path, text.as_bytes()).map_err(io_err(path))
 }
 
 /// Write `value` as pretty JSON to `path`, atomically. Non-finite floats become `null`.
 pub fn write_json<T: Serialize>(path: &Path, value: &T) -> Result<(), OutputError> {
-    let mut text = serde_json::to_string_pretty(value)
-        .map_err(|e| OutputError::Encode { path: path.to_owned(), message: e.to_string() })?;
+    let mut text = serde_json::to_string_pretty(value).map_err(|e| OutputError::Encode {
+        path: path.to_owned(),
+        message: e.to_string(),
+    })?;
     text.push('\n');
     write_atomic(path, text.as_bytes()).map_err(io_err(path))
 }

@@ -16,10 +16,34 @@ struct Row {
 }
 
 const TABLE_1: [Row; 4] = [
-    Row { name: "fridsma-a", v_over_sqrt_l: 4.0, deadrise_deg: 20.0, lcg_from_transom_m: 0.44, gyradius_m: 0.29235 },
-    Row { name: "fridsma-b", v_over_sqrt_l: 6.0, deadrise_deg: 20.0, lcg_from_transom_m: 0.44, gyradius_m: 0.29235 },
-    Row { name: "fridsma-j", v_over_sqrt_l: 6.0, deadrise_deg: 10.0, lcg_from_transom_m: 0.37, gyradius_m: 0.3013 },
-    Row { name: "fridsma-m", v_over_sqrt_l: 6.0, deadrise_deg: 30.0, lcg_from_transom_m: 0.45, gyradius_m: 0.2852 },
+    Row {
+        name: "fridsma-a",
+        v_over_sqrt_l: 4.0,
+        deadrise_deg: 20.0,
+        lcg_from_transom_m: 0.44,
+        gyradius_m: 0.29235,
+    },
+    Row {
+        name: "fridsma-b",
+        v_over_sqrt_l: 6.0,
+        deadrise_deg: 20.0,
+        lcg_from_transom_m: 0.44,
+        gyradius_m: 0.29235,
+    },
+    Row {
+        name: "fridsma-j",
+        v_over_sqrt_l: 6.0,
+        deadrise_deg: 10.0,
+        lcg_from_transom_m: 0.37,
+        gyradius_m: 0.3013,
+    },
+    Row {
+        name: "fridsma-m",
+        v_over_sqrt_l: 6.0,
+        deadrise_deg: 30.0,
+        lcg_from_transom_m: 0.45,
+        gyradius_m: 0.2852,
+    },
 ];
 
 /// Names of all presets.
@@ -29,10 +53,13 @@ pub fn names() -> Vec<&'static str> {
 
 /// The preset case file `name` (calm water, default numerics and model).
 pub fn preset(name: &str) -> Result<CaseFile, CaseError> {
-    let row = TABLE_1.iter().find(|r| r.name == name).ok_or_else(|| CaseError::UnknownPreset {
-        name: name.to_owned(),
-        allowed: names().join(", "),
-    })?;
+    let row = TABLE_1
+        .iter()
+        .find(|r| r.name == name)
+        .ok_or_else(|| CaseError::UnknownPreset {
+            name: name.to_owned(),
+            allowed: names().join(", "),
+        })?;
     Ok(CaseFile {
         name: Some(row.name.to_owned()),
         hull: HullSpec {
@@ -45,7 +72,10 @@ pub fn preset(name: &str) -> Result<CaseFile, CaseError> {
             displacement_m3: Some(0.0074),
             gyradius_m: row.gyradius_m,
         },
-        speed: SpeedSpec { v_over_sqrt_l: Some(row.v_over_sqrt_l), ..SpeedSpec::default() },
+        speed: SpeedSpec {
+            v_over_sqrt_l: Some(row.v_over_sqrt_l),
+            ..SpeedSpec::default()
+        },
         water: Water::default(),
         wave: None,
         numerics: NumericsSpec::default(),
@@ -76,6 +106,9 @@ mod tests {
             let c_delta = case.hull.load_coefficient(case.water.density_kg_m3);
             assert!((c_delta - 0.608).abs() < 0.001, "{name}: C_Δ {c_delta}");
         }
-        assert!(matches!(preset("fridsma-x"), Err(CaseError::UnknownPreset { .. })));
+        assert!(matches!(
+            preset("fridsma-x"),
+            Err(CaseError::UnknownPreset { .. })
+        ));
     }
 }

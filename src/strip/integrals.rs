@@ -62,7 +62,14 @@ pub struct ForceIntegrals {
 impl ForceIntegrals {
     /// Add one node's contribution with quadrature weight `w` (m) and transom factor `c_tr`.
     #[inline]
-    pub fn add(&mut self, s: &SectionForces, w: f64, c_tr: f64, c_on_buoyancy: f64, cos_deadrise: f64) {
+    pub fn add(
+        &mut self,
+        s: &SectionForces,
+        w: f64,
+        c_tr: f64,
+        c_on_buoyancy: f64,
+        cos_deadrise: f64,
+    ) {
         if s.immersion_m <= 0.0 {
             return;
         }
@@ -113,14 +120,24 @@ pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> For
         |x| inst.immersion_at(x),
         |x, w, c_tr| {
             let s = section_forces(inst, &shape, x);
-            acc.add(&s, w, c_tr, if on_buoyancy { c_tr } else { 1.0 }, cos_deadrise);
+            acc.add(
+                &s,
+                w,
+                c_tr,
+                if on_buoyancy { c_tr } else { 1.0 },
+                cos_deadrise,
+            );
         },
     );
     acc
 }
 
 /// Every node's section forces with its weight and C_tr, for sectional distributions.
-pub fn distribution(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> Vec<(SectionForces, f64, f64)> {
+pub fn distribution(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    quad: &Quadrature,
+) -> Vec<(SectionForces, f64, f64)> {
     let mut out = Vec::with_capacity(quad.nodes());
     let shape = hull.section_at(0.0);
     quad.for_each_node(

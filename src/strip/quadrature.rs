@@ -56,7 +56,11 @@ impl Quadrature {
     /// Visit every node with its weight (m) and transom factor. `_immersion_at` gives h(x') at
     /// the current instant, for rules that place nodes at keel entry and chine wetting.
     #[inline]
-    pub fn for_each_node(&self, _immersion_at: impl Fn(f64) -> f64, mut f: impl FnMut(f64, f64, f64)) {
+    pub fn for_each_node(
+        &self,
+        _immersion_at: impl Fn(f64) -> f64,
+        mut f: impl FnMut(f64, f64, f64),
+    ) {
         match self {
             Quadrature::Uniform(s) => {
                 for (&x, &c) in s.x_m.iter().zip(&s.c_tr) {

@@ -190,7 +190,11 @@ pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> Section
     let dv_dx = -td - ww_slope;
 
     // f_h = ṁ_a V + m_a V̇ − U (V ∂m_a/∂x' + m_a ∂V/∂x'), exit rule optional.
-    let momentum_rate = if o.exit_rule && h_dot < 0.0 { 0.0 } else { m_a_dot * v };
+    let momentum_rate = if o.exit_rule && h_dot < 0.0 {
+        0.0
+    } else {
+        m_a_dot * v
+    };
     let f_h_known = momentum_rate + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
 
     // Cross-flow drag f_cfd = C_DC cosβ ρ b V² (or V|V|) and buoyancy f_b = a_bf ρ g A.

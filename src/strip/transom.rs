@@ -14,9 +14,19 @@ impl TransomCorrection {
     /// The correction for a hull of beam `beam_m` with its transom at `transom_x_m`, at speed
     /// `speed_m_s`. Disabled (C_tr ≡ 1) when `enabled` is false or the hull is at rest, where
     /// there is no transom flow to separate.
-    pub fn new(enabled: bool, transom_x_m: f64, beam_m: f64, speed_m_s: f64, gravity_m_s2: f64) -> Self {
+    pub fn new(
+        enabled: bool,
+        transom_x_m: f64,
+        beam_m: f64,
+        speed_m_s: f64,
+        gravity_m_s2: f64,
+    ) -> Self {
         let cv = speed_m_s / (gravity_m_s2 * beam_m).sqrt();
-        let length_scale_m = if enabled && cv > 0.0 { 0.34 * beam_m * cv / 2.5 } else { 0.0 };
+        let length_scale_m = if enabled && cv > 0.0 {
+            0.34 * beam_m * cv / 2.5
+        } else {
+            0.0
+        };
         Self {
             transom_x_m,
             length_scale_m,
@@ -44,6 +54,10 @@ mod tests {
         assert_eq!(c.at(-0.44), 0.0);
         assert!(c.at(0.7) > 0.999_999);
         let off = TransomCorrection::new(true, -0.44, 0.23, 0.0, 9.81);
-        assert_eq!(off.at(-0.44), 1.0, "at rest no correction and no division by zero");
+        assert_eq!(
+            off.at(-0.44),
+            1.0,
+            "at rest no correction and no division by zero"
+        );
     }
 }

@@ -146,8 +146,10 @@ mod tests {
         let (x, t, dx) = (0.7, 1.3, 1e-6);
         let r = (1.0, 0.0);
         let p = wave.at(x, t, r);
-        let fd_x = (wave.at(x + dx, t, r).elevation_m - wave.at(x - dx, t, r).elevation_m) / (2.0 * dx);
-        let fd_t = (wave.at(x, t + dx, r).elevation_m - wave.at(x, t - dx, r).elevation_m) / (2.0 * dx);
+        let fd_x =
+            (wave.at(x + dx, t, r).elevation_m - wave.at(x - dx, t, r).elevation_m) / (2.0 * dx);
+        let fd_t =
+            (wave.at(x, t + dx, r).elevation_m - wave.at(x, t - dx, r).elevation_m) / (2.0 * dx);
         assert!((p.elevation_dx - fd_x).abs() < FD_TOL);
         assert!((p.elevation_dt_m_s - fd_t).abs() < FD_TOL);
         // The orbital velocity (down) is minus the rate of rise of the surface at the surface.

@@ -1,0 +1,148 @@
+//! Sweeps: many independent runs in parallel (rayon) with a progress bar (indicatif, shown only
+//! when stderr is a terminal), each finished run appended to a journal on disk as it finishes,
+//! so that an interrupted sweep resumed with the same journal runs only what is missing.
+//!
+//! The journal is JSON lines: one `{"key": …, "outcome": …}` record per finished run, written
+//! with a single `write` of a whole line and flushed. A line cut short by a kill is ignored on
+//! resume (that run simply runs again). Results are returned in the order of the jobs, so the
+//! final files do not depend on which thread finished first or on where a sweep was resumed.
+
+pub mod journal;
+
+use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use journal::Journal;
+use rayon::prelude::*;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use std::collections::HashMap;
+use std::io::IsTerminal;
+use std::path::Path;
+
+/// The outcome of one run: its result, or the error that stopped it (as text, so that a sweep
+/// goes on and reports it).
+#[derive(Clone, Debug, PartialEq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outcome<T> {
+    Done(T),
+    Failed(String),
+}
+
+/// Why a sweep could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    #[error("sweep journal {path}: {message}")]
+    Journal { path: String, message: String },
+}
+
+/// A progress bar on stderr when it is a terminal, hidden otherwise.
+pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(
+        Some(len),
+        if std::io::stderr().is_terminal() {
+            ProgressDrawTarget::stderr()
+        } else {
+            ProgressDrawTarget::hidden()
+        },
+    );
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{msg} [{bar:40}] {pos}/{len} runs, {elapsed_precise} elapsed, eta {eta}",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    bar.set_message(what.to_owned());
+    bar
+}
+
+/// Run `f` on every job in parallel. With a journal path, finished runs are appended to it as
+/// they finish; with `resume`, runs already in the journal are taken from it and not run again
+/// (without `resume` an existing journal is started afresh). `key` identifies a job in the
+/// journal and must be unique within a sweep.
+pub fn run<J, T, K, F>(
+    jobs: &[J],
+    key: K,
+    journal_path: Option<&Path>,
+    resume: bool,
+    what: &str,
+    f: F,
+) -> Result<Vec<Outcome<T>>, SweepError>
+where
+    J: Sync,
+    T: Serialize + DeserializeOwned + Send + Clone,
+    K: Fn(&J) -> String + Sync,
+    F: Fn(&J) -> Result<T, String> + Sync,
+{
+    let journal = match journal_path {
+        Some(p) => Some(Journal::open(p, resume)?),
+        None => None,
+    };
+    let done: HashMap<String, Outcome<T>> = match &journal {
+        Some(j) if resume => j.finished()?,
+        _ => HashMap::new(),
+    };
+    let todo: Vec<usize> = (0..jobs.len())
+        .filter(|&i| !done.contains_key(&key(&jobs[i])))
+        .collect();
+    let bar = progress_bar(todo.len() as u64, what);
+    let fresh: Vec<(usize, Outcome<T>)> = todo
+        .par_iter()
+        .progress_with(bar.clone())
+        .map(|&i| {
+            let outcome = match f(&jobs[i]) {
+                Ok(t) => Outcome::Done(t),
+                Err(e) => Outcome::Failed(e),
+            };
+            if let Some(j) = &journal {
+                // A journal that cannot be written must not lose the run's result in memory.
+                let _ = j.append(&key(&jobs[i]), &outcome);
+            }
+            (i, outcome)
+        })
+        .collect();
+    bar.finish_and_clear();
+    let mut by_index: HashMap<usize, Outcome<T>> = fresh.into_iter().collect();
+    Ok((0..jobs.len())
+        .map(|i| {
+            by_index
+                .remove(&i)
+                .unwrap_or_else(|| done[&key(&jobs[i])].clone())
+        })
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn results_in_job_order_and_resume_skips_finished() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("journal.jsonl");
+        let jobs: Vec<u32> = (0..20).collect();
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let f = |j: &u32| {
+            calls.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+            if *j == 7 {
+                Err("seven fails".to_owned())
+            } else {
+                Ok(j * j)
+            }
+        };
+        let first = run(&jobs, |j| j.to_string(), Some(&path), false, "t", f).unwrap();
+        assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 20);
+        assert_eq!(first[3], Outcome::Done(9));
+        assert_eq!(first[7], Outcome::Failed("seven fails".into()));
+        // Resume: nothing left to run, same results.
+        let again = run(&jobs, |j| j.to_string(), Some(&path), true, "t", f).unwrap();
+        assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 20);
+        assert_eq!(again, first);
+        // A truncated last line (a kill mid-write) is ignored and that run repeats.
+        let text = std::fs::read_to_string(&path).unwrap();
+        let cut = text.trim_end().rfind('\n').unwrap() + 5;
+        std::fs::write(&path, &text[..cut]).unwrap();
+        let third = run(&jobs, |j| j.to_string(), Some(&path), true, "t", f).unwrap();
+        assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 21);
+        assert_eq!(third, first);
+    }
+}
