@@ -2,6 +2,7 @@
 //! (Appendix A, eqs. A5–A19) and the cross-flow and buoyancy totals, gathered in one pass over
 //! the quadrature's nodes.
 
+use super::kernel::integrate_uniform;
 use super::quadrature::Quadrature;
 use super::section::{Instant, SectionForces, section_forces};
 use crate::hull::PrismaticHull;
@@ -109,9 +110,25 @@ impl ForceIntegrals {
     }
 }
 
-/// Integrate the sectional forces of `hull` over `quad` at instant `inst`.
+/// Integrate the sectional forces of `hull` over `quad` at instant `inst`. Uniform strips take
+/// the vectorised kernel (`kernel.rs`, the same formulas in structure-of-arrays form); any
+/// other rule visits its nodes one at a time through [`integrate_by_node`].
 #[inline]
 pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> ForceIntegrals {
+    #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
+    if let Quadrature::Uniform(strips) = quad {
+        return integrate_uniform(inst, hull, strips);
+    }
+    integrate_by_node(inst, hull, quad)
+}
+
+/// The integrals node by node: [`section_forces`] at each node of `quad`, summed by
+/// [`ForceIntegrals::add`]. The plain statement of what [`integrate`] computes.
+pub fn integrate_by_node(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    quad: &Quadrature,
+) -> ForceIntegrals {
     let mut acc = ForceIntegrals::default();
     let shape = hull.section_at(0.0);
     let cos_deadrise = hull.deadrise_rad.cos();

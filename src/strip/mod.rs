@@ -3,11 +3,12 @@
 //! C_A … C_R ([`integrals`]).
 
 pub mod integrals;
+mod kernel;
 pub mod quadrature;
 pub mod section;
 pub mod transom;
 
-pub use integrals::{ForceIntegrals, distribution, integrate};
+pub use integrals::{ForceIntegrals, distribution, integrate, integrate_by_node};
 pub use quadrature::{Quadrature, UniformStrips};
 pub use section::{Instant, SectionForces, section_forces};
 pub use transom::TransomCorrection;

@@ -43,6 +43,11 @@ impl UniformStrips {
     pub fn stations_m(&self) -> &[f64] {
         &self.x_m
     }
+
+    /// Garme's transom factor C_tr at each station, as precomputed for the run.
+    pub fn transom_factors(&self) -> &[f64] {
+        &self.c_tr
+    }
 }
 
 /// A quadrature rule over the hull's length.

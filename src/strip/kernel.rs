@@ -1,0 +1,558 @@
+//! The hot loop: the force integrals over uniform strips, evaluated `LANES` stations at a time.
+//!
+//! The physics is [`section_forces`](super::section::section_forces) and
+//! [`ForceIntegrals::add`] (MODEL.md, "One section at body station x'" and the seed's Appendix A,
+//! eqs. A5–A19), rearranged for throughput (issue 6) without changing any formula:
+//!
+//! - **Structure of arrays.** Stations are taken in chunks of [`LANES`]; every quantity is an
+//!   array over the chunk and every branch a select, so the compiler turns each line into one
+//!   vector instruction. Each integral keeps one partial sum per lane, added in a fixed order at
+//!   the end, so the result does not depend on the instruction set.
+//! - **Wave phase by rotation.** On uniform strips `x'_i = x'_0 + i Δx'`, so the phase
+//!   `k x_k + ω t` with `x_k = x_G + x' cosθ + VCG sinθ` advances by `k Δx' cosθ` per station.
+//!   One `sin_cos` anchors the first station and one gives the step; the rest are rotations
+//!   `(s, c) ← (s cos δ + c sin δ, c cos δ − s sin δ)`. The anchor is renewed every
+//!   [`ANCHOR_STATIONS`] stations, which bounds the rotation's round-off at ≈ 1e-14.
+//! - **Dry stations skipped.** A chunk whose keel is dry at every station (h ≤ 0) stops after
+//!   its immersion.
+//! - **Constants hoisted.** Everything that is the same at every station (ρ, C_m, the wave's
+//!   amplitude factors, 1/cosθ, the linear parts of x_k, z_k, ẋ_k and ḋ) is formed once.
+//! - **Instruction sets.** On x86-64 the same code is also compiled for AVX2 and AVX-512F and
+//!   chosen at run time; no fused multiply–add is used, so every path gives bit-identical
+//!   results.
+
+use super::integrals::ForceIntegrals;
+use super::quadrature::UniformStrips;
+use super::section::Instant;
+use crate::hull::PrismaticHull;
+use crate::model::{CrossflowSign, Immersion};
+use crate::waves::Wave;
+use std::f64::consts::PI;
+
+/// Stations per chunk: one AVX-512 register of f64, two AVX2 registers.
+pub(crate) const LANES: usize = 8;
+/// Stations between exact `sin_cos` anchors of the wave phase.
+pub(crate) const ANCHOR_STATIONS: usize = 1024;
+
+type V = [f64; LANES];
+
+/// Partial sums, one per lane, in the order of [`Sums::finish`].
+const N_SUMS: usize = 24;
+const C_A: usize = 0; // Σ wc m_a
+const C_B: usize = 1; // Σ wc m_a ẇ_w
+const C_C: usize = 2; // Σ wc m_a w_w
+const C_E: usize = 3; // Σ wc ṁ_a V
+const C_F: usize = 4; // Σ wc U V ∂m_a/∂x'
+const C_G: usize = 5; // Σ wc U m_a ∂w_w/∂x'
+const C_H: usize = 6; // Σ wc U m_a
+const F_H: usize = 7; // Σ wc f_h (known part)
+const F_CFD: usize = 8; // Σ wc f_cfd
+const MOMENTS: usize = 9; // the same nine × x', at MOMENTS + j
+const C_N: usize = 18; // Σ wc m_a x'²
+const F_B: usize = 19; // Σ wb f_b
+const M_B: usize = 20; // Σ wb f_b x'
+const VOLUME: usize = 21; // Σ w A
+const HALF_BEAMS: usize = 22; // Σ w b
+const KEEL: usize = 23; // Σ w (wet stations)
+
+struct Sums([V; N_SUMS]);
+
+impl Sums {
+    /// Lane sums in a fixed pairwise order, then the integrals.
+    fn finish(&self, cos_deadrise: f64) -> ForceIntegrals {
+        let s = |j: usize| {
+            let v = &self.0[j];
+            ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]))
+        };
+        ForceIntegrals {
+            c_a: s(C_A),
+            c_b: s(C_B),
+            c_c: s(C_C),
+            c_d: s(MOMENTS + C_A),
+            c_e: s(C_E),
+            c_f: s(C_F),
+            c_g: s(C_G),
+            c_h: s(C_H),
+            c_k: s(MOMENTS + C_B),
+            c_m: s(MOMENTS + C_C),
+            c_n: s(C_N),
+            c_o: s(MOMENTS + C_E),
+            c_p: s(MOMENTS + C_F),
+            c_q: s(MOMENTS + C_G),
+            c_r: s(MOMENTS + C_H),
+            f_h_known_n: s(F_H),
+            m_h_known_n_m: s(MOMENTS + F_H),
+            f_cfd_n: s(F_CFD),
+            m_cfd_n_m: s(MOMENTS + F_CFD),
+            f_b_n: s(F_B),
+            m_b_n_m: s(M_B),
+            volume_m3: s(VOLUME),
+            wetted_area_m2: 2.0 * s(HALF_BEAMS) / cos_deadrise,
+            wetted_keel_m: s(KEEL),
+        }
+    }
+}
+
+/// What every station shares at one evaluation, formed once.
+struct Consts {
+    st: f64,
+    ct: f64,
+    td: f64,
+    z_dot: f64,
+    /// `z_k = zk0 − x' sinθ`, `zk0 = z_G + VCG cosθ`.
+    zk0: f64,
+    /// `ẋ_k = xd0 − x' θ̇ sinθ`, `xd0 = U0 + θ̇ VCG cosθ`; `tds = θ̇ sinθ`.
+    xd0: f64,
+    tds: f64,
+    /// `ḋ = dd0 − x' θ̇ cosθ + ζ_t + ζ_x ẋ_k`, `dd0 = ż_G − VCG θ̇ sinθ`; `tdc = θ̇ cosθ`.
+    dd0: f64,
+    tdc: f64,
+    /// `h = d ih`; `ḣ = ḋ ih + d hd`; `∂h/∂x' = g0 + ζ_x g1` (the immersion rule).
+    ih: f64,
+    hd: f64,
+    g0: f64,
+    g1: f64,
+    /// U0 cosθ and U0 sinθ.
+    uct: f64,
+    ust: f64,
+    /// Section: h_c, cotβ, B/2, B, and `A = ar0 + B h` with the chine wet.
+    hc: f64,
+    cot: f64,
+    half_beam: f64,
+    beam: f64,
+    ar0: f64,
+    /// `m_a = k1 b²`, `ṁ_a = k2 b ḃ` (k1 = C_m π ρ / 2, k2 = C_m π ρ); `f_cfd = k3 b V²`
+    /// (k3 = C_DC cosβ ρ); `f_b = k4 A` (k4 = a_bf ρ g).
+    k1: f64,
+    k2: f64,
+    k3: f64,
+    k4: f64,
+    exit_rule: bool,
+    signed: bool,
+    transom_on_buoyancy: bool,
+    /// Wave factors: `ζ = a1 c`, `ζ_x = a2 s`, `ζ_t = a3 s + a4 c`, `w_w = a5 s`,
+    /// `∂w_w/∂x = a6 c`, `∂w_w/∂t = a7 c + a8 s` with `(s, c)` of the phase `k x_k + ω t`.
+    a: [f64; 8],
+    /// Wavenumber k (rad/m), for the optional depth decay `e^{−k d}`.
+    k: f64,
+}
+
+impl Consts {
+    fn new(inst: &Instant, hull: &PrismaticHull) -> Self {
+        let o = inst.options;
+        let (st, ct, td) = (inst.sin_theta, inst.cos_theta, inst.theta_dot_rad_s);
+        let shape = hull.section_at(0.0);
+        let (ih, hd, g0, g1) = match o.immersion {
+            Immersion::Normal => (1.0 / ct, st * td / (ct * ct), -st / ct, 1.0),
+            Immersion::Cos => (ct, -st * td, -st * ct, ct * ct),
+        };
+        let cm = if o.hydrodynamic {
+            o.added_mass_coefficient.value(shape.deadrise_rad)
+        } else {
+            0.0
+        };
+        let rho = inst.density_kg_m3;
+        let (a, k) = match inst.wave {
+            Wave::Calm => ([0.0; 8], 0.0),
+            Wave::Regular(w) => {
+                let (r, r_dot) = inst.ramp;
+                let (k, om, a0) = (w.wavenumber_rad_m, w.frequency_rad_s, w.amplitude_m);
+                let a = r * a0;
+                (
+                    [
+                        a,
+                        -a * k,
+                        -a * om,
+                        r_dot * a0,
+                        a * om,
+                        a * om * k,
+                        a * om * om,
+                        r_dot * a0 * om,
+                    ],
+                    k,
+                )
+            }
+        };
+        let (hc, half_beam) = (shape.chine_height_m, shape.half_beam_m);
+        let beam = 2.0 * half_beam;
+        Self {
+            st,
+            ct,
+            td,
+            z_dot: inst.z_g_dot_m_s,
+            zk0: inst.z_g_m + inst.vcg_m * ct,
+            xd0: inst.speed_m_s + td * inst.vcg_m * ct,
+            tds: td * st,
+            dd0: inst.z_g_dot_m_s - inst.vcg_m * st * td,
+            tdc: ct * td,
+            ih,
+            hd,
+            g0,
+            g1,
+            uct: inst.speed_m_s * ct,
+            ust: inst.speed_m_s * st,
+            hc,
+            cot: shape.cot_deadrise,
+            half_beam,
+            beam,
+            ar0: hc * half_beam - beam * hc,
+            k1: cm * 0.5 * PI * rho,
+            k2: cm * PI * rho,
+            k3: o.crossflow_drag_coefficient * shape.deadrise_rad.cos() * rho,
+            k4: o.buoyancy_factor * rho * inst.gravity_m_s2,
+            exit_rule: o.exit_rule,
+            signed: o.crossflow_sign == CrossflowSign::Signed,
+            transom_on_buoyancy: o.transom_on_buoyancy,
+            a,
+            k,
+        }
+    }
+}
+
+/// The integrals of `inst` over `strips`, on the widest instruction set this CPU has.
+pub(crate) fn integrate_uniform(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    strips: &UniformStrips,
+) -> ForceIntegrals {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F (checked on the line above).
+            return unsafe { integrate_avx512(inst, hull, strips) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked on the line above).
+            return unsafe { integrate_avx2(inst, hull, strips) };
+        }
+    }
+    integrate_portable(inst, hull, strips)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn integrate_avx512(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    strips: &UniformStrips,
+) -> ForceIntegrals {
+    body(inst, hull, strips)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn integrate_avx2(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
+    body(inst, hull, strips)
+}
+
+/// The baseline build (SSE2 on x86-64), also the reference for the wider paths.
+pub(crate) fn integrate_portable(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    strips: &UniformStrips,
+) -> ForceIntegrals {
+    body(inst, hull, strips)
+}
+
+#[inline(always)]
+fn body(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
+    let k = Consts::new(inst, hull);
+    match (inst.wave, inst.options.orbital_depth_decay) {
+        (Wave::Calm, _) => stations::<false, false>(inst, &k, strips, hull),
+        (Wave::Regular(_), false) => stations::<true, false>(inst, &k, strips, hull),
+        (Wave::Regular(_), true) => stations::<true, true>(inst, &k, strips, hull),
+    }
+}
+
+/// The wave phase `(sin, cos)` over one chunk, advanced chunk by chunk by rotation.
+struct Phase {
+    s: V,
+    c: V,
+    /// sin, cos of the phase step across a whole chunk.
+    chunk: (f64, f64),
+}
+
+impl Phase {
+    /// Exact at station `x0` (the reference's own argument), rotated across the chunk.
+    #[inline(always)]
+    fn anchored(
+        inst: &Instant,
+        k: f64,
+        om: f64,
+        x0: f64,
+        step: (f64, f64),
+        chunk: (f64, f64),
+    ) -> Self {
+        let xk = inst.x_g_m + x0 * inst.cos_theta + inst.vcg_m * inst.sin_theta;
+        let (mut s0, mut c0) = (k * xk + om * inst.t_s).sin_cos();
+        let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
+        for l in 0..LANES {
+            s[l] = s0;
+            c[l] = c0;
+            (s0, c0) = (s0 * step.1 + c0 * step.0, c0 * step.1 - s0 * step.0);
+        }
+        Self { s, c, chunk }
+    }
+
+    #[inline(always)]
+    fn advance(&mut self) {
+        let (sd, cd) = self.chunk;
+        for l in 0..LANES {
+            let (s, c) = (self.s[l], self.c[l]);
+            self.s[l] = s * cd + c * sd;
+            self.c[l] = c * cd - s * sd;
+        }
+    }
+}
+
+#[inline(always)]
+fn stations<const REGULAR: bool, const DECAY: bool>(
+    inst: &Instant,
+    k: &Consts,
+    strips: &UniformStrips,
+    hull: &PrismaticHull,
+) -> ForceIntegrals {
+    let xs = strips.stations_m();
+    let ctr = strips.transom_factors();
+    let w = strips.width_m();
+    let n = xs.len();
+    let mut sums = Sums([[0.0; LANES]; N_SUMS]);
+    let (wk, om) = match inst.wave {
+        Wave::Regular(r) => (r.wavenumber_rad_m, r.frequency_rad_s),
+        Wave::Calm => (0.0, 0.0),
+    };
+    let delta = wk * w * inst.cos_theta;
+    let step = delta.sin_cos();
+    let chunk = (LANES as f64 * delta).sin_cos();
+    let mut phase = Phase {
+        s: [0.0; LANES],
+        c: [0.0; LANES],
+        chunk,
+    };
+    let full = n / LANES;
+    for ci in 0..full {
+        let j0 = ci * LANES;
+        if REGULAR {
+            if j0 % ANCHOR_STATIONS == 0 {
+                phase = Phase::anchored(inst, wk, om, xs[j0], step, chunk);
+            } else {
+                phase.advance();
+            }
+        }
+        let x: &V = xs[j0..j0 + LANES].try_into().expect("chunk of LANES");
+        let c: &V = ctr[j0..j0 + LANES].try_into().expect("chunk of LANES");
+        chunk_sums::<REGULAR, DECAY>(k, x, c, w, &[true; LANES], &phase, &mut sums);
+    }
+    let rest = n - full * LANES;
+    if rest > 0 {
+        let j0 = full * LANES;
+        if REGULAR {
+            if j0 % ANCHOR_STATIONS == 0 {
+                phase = Phase::anchored(inst, wk, om, xs[j0], step, chunk);
+            } else {
+                phase.advance();
+            }
+        }
+        // Pad the last chunk with its last station, masked out.
+        let (mut x, mut c, mut valid) = ([xs[n - 1]; LANES], [1.0; LANES], [false; LANES]);
+        for l in 0..rest {
+            x[l] = xs[j0 + l];
+            c[l] = ctr[j0 + l];
+            valid[l] = true;
+        }
+        chunk_sums::<REGULAR, DECAY>(k, &x, &c, w, &valid, &phase, &mut sums);
+    }
+    sums.finish(hull.deadrise_rad.cos())
+}
+
+/// One chunk's contributions (MODEL.md's section formulas, lane by lane).
+#[inline(always)]
+fn chunk_sums<const REGULAR: bool, const DECAY: bool>(
+    k: &Consts,
+    x: &V,
+    c_tr: &V,
+    w: f64,
+    valid: &[bool; LANES],
+    phase: &Phase,
+    sums: &mut Sums,
+) {
+    // Keel depth below the local surface d = z_k + ζ and immersion h.
+    let mut d = [0.0; LANES];
+    let mut h = [0.0; LANES];
+    let mut any_wet = false;
+    for l in 0..LANES {
+        let zk = k.zk0 - x[l] * k.st;
+        d[l] = if REGULAR {
+            zk + k.a[0] * phase.c[l]
+        } else {
+            zk
+        };
+        h[l] = d[l] * k.ih;
+        any_wet |= valid[l] & (h[l] > 0.0);
+    }
+    if !any_wet {
+        return;
+    }
+    let mut decay = [1.0; LANES];
+    if DECAY {
+        for l in 0..LANES {
+            decay[l] = (-k.k * d[l].max(0.0)).exp();
+        }
+    }
+    let s = &mut sums.0;
+    for l in 0..LANES {
+        let x = x[l];
+        let h = h[l];
+        let d = d[l];
+        let wet = valid[l] & (h > 0.0);
+        let chine_dry = h < k.hc;
+        // Wave kinematics at x_k (zero in calm water).
+        let (sn, cs) = (phase.s[l], phase.c[l]);
+        let (zeta_x, zeta_t, ww0, ww_x, ww_t) = if REGULAR {
+            (
+                k.a[1] * sn,
+                k.a[2] * sn + k.a[3] * cs,
+                k.a[4] * sn,
+                k.a[5] * cs,
+                k.a[6] * cs + k.a[7] * sn,
+            )
+        } else {
+            (0.0, 0.0, 0.0, 0.0, 0.0)
+        };
+        let x_dot = k.xd0 - x * k.tds;
+        // Orbital velocity w_w, its felt rate ẇ_w and its slope ∂w_w/∂x'.
+        let (ww, ww_dot, ww_slope) = if DECAY {
+            let e = decay[l];
+            (e * ww0, e * (ww_t + x_dot * ww_x), e * k.ct * ww_x)
+        } else {
+            (ww0, ww_t + x_dot * ww_x, k.ct * ww_x)
+        };
+        // ḋ, ḣ and ∂h/∂x'.
+        let d_dot = k.dd0 - x * k.tdc + zeta_t + zeta_x * x_dot;
+        let h_dot = d_dot * k.ih + d * k.hd;
+        let dh_dx = k.g0 + zeta_x * k.g1;
+        // Wetted half-beam b and area A (the three zones), ḃ and ∂b/∂x' (chine dry only).
+        let b = if chine_dry { h * k.cot } else { k.half_beam };
+        let area = if chine_dry {
+            h * h * k.cot
+        } else {
+            k.ar0 + k.beam * h
+        };
+        let (b_dot, b_slope) = if chine_dry {
+            (h_dot * k.cot, dh_dx * k.cot)
+        } else {
+            (0.0, 0.0)
+        };
+        // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x'.
+        let k2b = k.k2 * b;
+        let m_a = k.k1 * b * b;
+        let m_a_dot = k2b * b_dot;
+        let m_a_slope = k2b * b_slope;
+        // Relative velocities U, V, the known part of V̇ and ∂V/∂x'.
+        let rel = k.z_dot - ww;
+        let u = k.uct - rel * k.st;
+        let v = k.ust + rel * k.ct - k.td * x;
+        let v_dot_known = k.td * u - ww_dot * k.ct;
+        let dv_dx = -k.td - ww_slope;
+        // f_h (known part), f_cfd, f_b.
+        let momentum = if k.exit_rule & (h_dot < 0.0) {
+            0.0
+        } else {
+            m_a_dot * v
+        };
+        let f_h = momentum + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
+        let v2 = v * if k.signed { v.abs() } else { v };
+        let f_cfd = k.k3 * b * v2;
+        let f_b = k.k4 * area;
+        // Weights: w C_tr for f_h and f_cfd, w (or w C_tr) for buoyancy, zero where dry.
+        let wc = if wet { w * c_tr[l] } else { 0.0 };
+        let wv = if wet { w } else { 0.0 };
+        let wb = if k.transom_on_buoyancy { wc } else { wv };
+        let wcx = wc * x;
+        let u_ma = u * m_a;
+        let q = [
+            m_a,
+            m_a * ww_dot,
+            m_a * ww,
+            momentum,
+            u * v * m_a_slope,
+            u_ma * ww_slope,
+            u_ma,
+            f_h,
+            f_cfd,
+        ];
+        for (j, qj) in q.iter().enumerate() {
+            s[j][l] += wc * qj;
+            s[MOMENTS + j][l] += wcx * qj;
+        }
+        s[C_N][l] += wcx * x * m_a;
+        s[F_B][l] += wb * f_b;
+        s[M_B][l] += wb * x * f_b;
+        s[VOLUME][l] += wv * area;
+        s[HALF_BEAMS][l] += wv * b;
+        s[KEEL][l] += wv;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::PlaningModel;
+    use crate::model::ModelOptions;
+    use crate::strip::Quadrature;
+    use crate::water::Water;
+    use crate::waves::RegularWave;
+
+    fn preset_b_like(sections: usize, options: ModelOptions) -> PlaningModel {
+        let hull = PrismaticHull {
+            length_m: 1.15,
+            beam_m: 0.23,
+            deadrise_rad: 20f64.to_radians(),
+            lcg_from_transom_m: 0.44,
+            vcg_m: 0.06,
+            mass_kg: 7.39,
+            gyradius_m: 0.29235,
+        };
+        let water = Water::default();
+        let wave = Wave::Regular(RegularWave::new(0.0255, 3.45, water.gravity_m_s2));
+        PlaningModel::new(hull, water, 6.0, wave, options, sections, 1.2)
+    }
+
+    #[test]
+    fn every_instruction_set_gives_bit_identical_integrals() {
+        // No fused multiply–add and sums by lane in a fixed order: the vector paths must
+        // reproduce the baseline build bit for bit, so results do not depend on the CPU.
+        for (sections, options) in [
+            (200, ModelOptions::default()),
+            (37, ModelOptions {
+                orbital_depth_decay: true,
+                exit_rule: true,
+                ..ModelOptions::default()
+            }),
+        ] {
+            let model = preset_b_like(sections, options);
+            #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
+            let Quadrature::Uniform(strips) = &model.quadrature else {
+                unreachable!("PlaningModel::new builds uniform strips")
+            };
+            for i in 0..16 {
+                let t = 0.15 * i as f64;
+                let y = [-0.01 + 0.001 * i as f64, 0.07, 0.1, -0.3];
+                let inst = model.instant(t, &y);
+                let base = integrate_portable(&inst, &model.hull, strips);
+                assert_eq!(integrate_uniform(&inst, &model.hull, strips), base);
+                #[cfg(target_arch = "x86_64")]
+                {
+                    if std::arch::is_x86_feature_detected!("avx2") {
+                        // SAFETY: AVX2 is present (checked on the line above).
+                        assert_eq!(unsafe { integrate_avx2(&inst, &model.hull, strips) }, base);
+                    }
+                    if std::arch::is_x86_feature_detected!("avx512f") {
+                        // SAFETY: AVX-512F is present (checked on the line above).
+                        assert_eq!(unsafe { integrate_avx512(&inst, &model.hull, strips) }, base);
+                    }
+                }
+            }
+        }
+    }
+}
