@@ -57,7 +57,10 @@ fn main() {
         .map(|(t, y)| model.evaluate(*t, y).integrals.wetted_keel_m)
         .sum::<f64>()
         / (states.len() as f64 * case.hull.length_m);
-    println!("wetted keel over the sampled states: {:.1} % of the length", 100.0 * wet);
+    println!(
+        "wetted keel over the sampled states: {:.1} % of the length",
+        100.0 * wet
+    );
     let clock = Instant::now();
     black_box(rhs_workload(&model, &states));
     let rhs_s = clock.elapsed().as_secs_f64();

@@ -1,9 +1,15 @@
 //! Time marching: advance a [`PlaningModel`] with a fixed-step scheme, evaluate the equations of
 //! motion at every step for the observer (accelerations, forces), and stop with the time and
 //! state when the run diverges or the hull leaves the water.
+//!
+//! A step's end state is where the observer evaluates the model and, for the single-step
+//! schemes, where the next step's first stage (k₁) evaluates it again; PCA's closing
+//! evaluation is at the step's end state too. The march remembers its last evaluation
+//! (`Shared`) so that each such point is evaluated once: the same bits as evaluating twice,
+//! one evaluation per step fewer (a fifth of RK4's cost).
 
-use crate::dynamics::{Evaluation, PITCH, PlaningModel, State};
-use crate::integrate::{FixedStepper, Scheme};
+use crate::dynamics::{Evaluation, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::integrate::{FixedStepper, OdeSystem, Scheme};
 use std::ops::ControlFlow;
 
 /// Trim beyond which a run is taken to have diverged (rad): far outside any planing attitude
@@ -38,10 +44,87 @@ pub enum MarchError {
 pub struct MarchStats {
     /// Time steps taken.
     pub steps: u64,
-    /// Right-hand-side evaluations by the integrator.
+    /// Right-hand-side evaluations by the integrator (its stages, shared or not).
     pub rhs_evaluations: u64,
-    /// Extra evaluations for the observer (one per step plus the start).
+    /// Evaluations made for the observer beyond those (one per step plus the start, less the
+    /// ones shared with a stage), so that `rhs_evaluations + diagnostic_evaluations` is the
+    /// number of evaluations computed.
     pub diagnostic_evaluations: u64,
+    /// Evaluations the observer and a stage shared (same time and state, bit for bit).
+    pub shared_evaluations: u64,
+}
+
+/// Who made a remembered evaluation: a stage may reuse the observer's and the observer a
+/// stage's, never a party its own (so every reuse saves one of the observer's evaluations).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Party {
+    Stage,
+    Observer,
+}
+
+/// The model as the integrator and the observer see it, remembering the last evaluation
+/// with the exact bits of its time and state.
+struct Shared<'m> {
+    model: &'m PlaningModel,
+    last: Option<(Party, u64, [u64; 4], Evaluation)>,
+    observer_calls: u64,
+    shared: u64,
+}
+
+impl<'m> Shared<'m> {
+    fn new(model: &'m PlaningModel) -> Self {
+        Self {
+            model,
+            last: None,
+            observer_calls: 0,
+            shared: 0,
+        }
+    }
+
+    /// The remembered evaluation if `other` made it at exactly `(t, y)`.
+    fn recall(&mut self, other: Party, t: f64, y: &State) -> Option<Evaluation> {
+        match &self.last {
+            Some((by, tb, yb, e))
+                if *by == other && *tb == t.to_bits() && *yb == y.map(f64::to_bits) =>
+            {
+                self.shared += 1;
+                Some(*e)
+            }
+            _ => None,
+        }
+    }
+
+    fn evaluate(&mut self, by: Party, t: f64, y: &State) -> Evaluation {
+        let e = self.model.evaluate(t, y);
+        self.last = Some((by, t.to_bits(), y.map(f64::to_bits), e));
+        e
+    }
+
+    /// The evaluation the observer sees at `(t, y)`.
+    fn observe(&mut self, t: f64, y: &State) -> Evaluation {
+        self.observer_calls += 1;
+        match self.recall(Party::Stage, t, y) {
+            Some(e) => e,
+            None => self.evaluate(Party::Observer, t, y),
+        }
+    }
+}
+
+impl OdeSystem<4> for Shared<'_> {
+    /// The state derivative `(ż, θ̇, z̈, θ̈)`, as [`PlaningModel::derivative`].
+    #[inline]
+    fn rhs(&mut self, t: f64, y: &State) -> State {
+        let e = match self.recall(Party::Observer, t, y) {
+            Some(e) => e,
+            None => self.evaluate(Party::Stage, t, y),
+        };
+        [
+            y[HEAVE_VEL],
+            y[PITCH_RATE],
+            e.z_ddot_m_s2,
+            e.theta_ddot_rad_s2,
+        ]
+    }
 }
 
 /// One sample handed to the observer: time, state and the evaluation at that state.
@@ -63,10 +146,10 @@ pub fn march(
     mut observer: impl FnMut(&Sample) -> ControlFlow<()>,
 ) -> Result<(State, MarchStats), MarchError> {
     let mut stepper = FixedStepper::<4>::new(scheme);
+    let mut sys = Shared::new(model);
     let mut y = y0;
     let mut stats = MarchStats::default();
-    let e0 = model.evaluate(t0_s, &y);
-    stats.diagnostic_evaluations += 1;
+    let e0 = sys.observe(t0_s, &y);
     check(t0_s, &y, &e0)?;
     if observer(&Sample {
         t_s: t0_s,
@@ -75,15 +158,14 @@ pub fn march(
     })
     .is_break()
     {
-        return Ok((y, stats));
+        return Ok((y, stats.counted(&stepper, &sys)));
     }
     for i in 0..steps {
         let t = t0_s + i as f64 * dt_s;
-        stepper.step(model, t, &mut y, dt_s);
+        stepper.step(&mut sys, t, &mut y, dt_s);
         let t_new = t0_s + (i + 1) as f64 * dt_s;
         stats.steps += 1;
-        let e = model.evaluate(t_new, &y);
-        stats.diagnostic_evaluations += 1;
+        let e = sys.observe(t_new, &y);
         check(t_new, &y, &e)?;
         if observer(&Sample {
             t_s: t_new,
@@ -95,8 +177,16 @@ pub fn march(
             break;
         }
     }
-    stats.rhs_evaluations = stepper.rhs_evaluations();
-    Ok((y, stats))
+    Ok((y, stats.counted(&stepper, &sys)))
+}
+
+impl MarchStats {
+    fn counted(mut self, stepper: &FixedStepper<4>, sys: &Shared) -> Self {
+        self.rhs_evaluations = stepper.rhs_evaluations();
+        self.shared_evaluations = sys.shared;
+        self.diagnostic_evaluations = sys.observer_calls - sys.shared;
+        self
+    }
 }
 
 fn check(t_s: f64, y: &State, e: &Evaluation) -> Result<(), MarchError> {
@@ -122,4 +212,70 @@ fn check(t_s: f64, y: &State, e: &Evaluation) -> Result<(), MarchError> {
         });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hull::PrismaticHull;
+    use crate::model::ModelOptions;
+    use crate::water::Water;
+    use crate::waves::{RegularWave, Wave};
+
+    /// Preset B's hull in the seed's wave (λ/L 3, H/B 0.111) at 6 m/s, 60 stations (enough
+    /// to be wet and dynamic; the test compares two marches of the same model bit for bit).
+    fn model() -> PlaningModel {
+        let hull = PrismaticHull {
+            length_m: 1.15,
+            beam_m: 0.23,
+            deadrise_rad: 20f64.to_radians(),
+            lcg_from_transom_m: 0.44,
+            vcg_m: 0.06,
+            mass_kg: 7.39,
+            gyradius_m: 0.29235,
+        };
+        let water = Water::default();
+        let wave = Wave::Regular(RegularWave::new(0.0255, 3.45, water.gravity_m_s2));
+        PlaningModel::new(hull, water, 6.0, wave, ModelOptions::default(), 60, 0.6)
+    }
+
+    #[test]
+    fn sharing_evaluations_changes_no_bit_and_saves_one_per_step() {
+        // The plain march this one replaced: the stepper on the model itself and a separate
+        // evaluation for the observer at every step. Sharing must reproduce it bit for bit.
+        let y0: State = [-0.0165, 0.0745, 0.0, 0.0];
+        let (dt, steps) = (0.002, 300u64);
+        for scheme in Scheme::ALL {
+            let mut m = model();
+            let mut plain = Vec::new();
+            let mut stepper = FixedStepper::<4>::new(scheme);
+            let mut y = y0;
+            plain.push((y, m.evaluate(0.0, &y)));
+            for i in 0..steps {
+                stepper.step(&mut m, i as f64 * dt, &mut y, dt);
+                plain.push((y, m.evaluate((i + 1) as f64 * dt, &y)));
+            }
+            let mut shared = Vec::new();
+            let (_, stats) = march(&mut m, scheme, dt, 0.0, y0, steps, |s| {
+                shared.push((*s.state, *s.evaluation));
+                ControlFlow::Continue(())
+            })
+            .unwrap();
+            assert!(
+                plain == shared,
+                "{scheme}: shared march differs from the plain one"
+            );
+            assert_eq!(stats.rhs_evaluations, stepper.rhs_evaluations());
+            assert_eq!(
+                stats.diagnostic_evaluations + stats.shared_evaluations,
+                steps + 1,
+                "{scheme}: the observer saw every step and the start"
+            );
+            if scheme != Scheme::Pca {
+                // Every step's first stage is the previous step's observed end state.
+                assert_eq!(stats.shared_evaluations, steps, "{scheme}");
+                assert_eq!(stats.diagnostic_evaluations, 1, "{scheme}");
+            }
+        }
+    }
 }

@@ -31,6 +31,7 @@ use std::f64::consts::PI;
 
 /// Stations per chunk: one AVX-512 register of f64, two AVX2 registers.
 pub(crate) const LANES: usize = 8;
+const _: () = assert!(LANES == 8, "the chunk rotation doubles three times");
 /// Stations between exact `sin_cos` anchors of the wave phase.
 pub(crate) const ANCHOR_STATIONS: usize = 1024;
 
@@ -58,11 +59,22 @@ const KEEL: usize = 23; // Σ w (wet stations)
 struct Sums([V; N_SUMS]);
 
 impl Sums {
-    /// Lane sums in a fixed pairwise order, then the integrals.
-    fn finish(&self, cos_deadrise: f64) -> ForceIntegrals {
-        let s = |j: usize| {
+    /// Lane sums in a fixed pairwise order, scaled by the constant factors left out per station
+    /// (`k1` on everything built from m_a, `k3` on f_cfd, `k4` on f_b), then the integrals.
+    fn finish(&self, k: &Consts) -> ForceIntegrals {
+        let lanes = |j: usize| {
             let v = &self.0[j];
             ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]))
+        };
+        let s = |j: usize| {
+            let scale = match j {
+                F_B | M_B => k.k4,
+                F_CFD => k.k3,
+                j if j == MOMENTS + F_CFD => k.k3,
+                VOLUME | HALF_BEAMS | KEEL => 1.0,
+                _ => k.k1,
+            };
+            scale * lanes(j)
         };
         ForceIntegrals {
             c_a: s(C_A),
@@ -87,7 +99,7 @@ impl Sums {
             f_b_n: s(F_B),
             m_b_n_m: s(M_B),
             volume_m3: s(VOLUME),
-            wetted_area_m2: 2.0 * s(HALF_BEAMS) / cos_deadrise,
+            wetted_area_m2: 2.0 * s(HALF_BEAMS) / k.cos_deadrise,
             wetted_keel_m: s(KEEL),
         }
     }
@@ -115,16 +127,18 @@ struct Consts {
     /// U0 cosθ and U0 sinθ.
     uct: f64,
     ust: f64,
-    /// Section: h_c, cotβ, B/2, B, and `A = ar0 + B h` with the chine wet.
+    /// Section: h_c, cotβ, 2 cotβ, cosβ, B/2, B, and `A = ar0 + B h` with the chine wet.
     hc: f64,
     cot: f64,
+    cot2: f64,
+    cos_deadrise: f64,
     half_beam: f64,
     beam: f64,
     ar0: f64,
-    /// `m_a = k1 b²`, `ṁ_a = k2 b ḃ` (k1 = C_m π ρ / 2, k2 = C_m π ρ); `f_cfd = k3 b V²`
-    /// (k3 = C_DC cosβ ρ); `f_b = k4 A` (k4 = a_bf ρ g).
+    /// `m_a = k1 b²`, `ṁ_a = k1 · 2b ḃ`, `∂m_a/∂x' = k1 · 2b ∂b/∂x'` (k1 = C_m π ρ / 2);
+    /// `f_cfd = k3 b V²` (k3 = C_DC cosβ ρ); `f_b = k4 A` (k4 = a_bf ρ g). The stations sum
+    /// without these factors; [`Sums::finish`] applies them once.
     k1: f64,
-    k2: f64,
     k3: f64,
     k4: f64,
     exit_rule: bool,
@@ -174,6 +188,7 @@ impl Consts {
             }
         };
         let (hc, half_beam) = (shape.chine_height_m, shape.half_beam_m);
+        let cos_deadrise = shape.deadrise_rad.cos();
         let beam = 2.0 * half_beam;
         Self {
             st,
@@ -193,12 +208,13 @@ impl Consts {
             ust: inst.speed_m_s * st,
             hc,
             cot: shape.cot_deadrise,
+            cot2: 2.0 * shape.cot_deadrise,
+            cos_deadrise,
             half_beam,
             beam,
             ar0: hc * half_beam - beam * hc,
             k1: cm * 0.5 * PI * rho,
-            k2: cm * PI * rho,
-            k3: o.crossflow_drag_coefficient * shape.deadrise_rad.cos() * rho,
+            k3: o.crossflow_drag_coefficient * cos_deadrise * rho,
             k4: o.buoyancy_factor * rho * inst.gravity_m_s2,
             exit_rule: o.exit_rule,
             signed: o.crossflow_sign == CrossflowSign::Signed,
@@ -258,9 +274,9 @@ pub(crate) fn integrate_portable(
 fn body(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
     let k = Consts::new(inst, hull);
     match (inst.wave, inst.options.orbital_depth_decay) {
-        (Wave::Calm, _) => stations::<false, false>(inst, &k, strips, hull),
-        (Wave::Regular(_), false) => stations::<true, false>(inst, &k, strips, hull),
-        (Wave::Regular(_), true) => stations::<true, true>(inst, &k, strips, hull),
+        (Wave::Calm, _) => stations::<false, false>(inst, &k, strips),
+        (Wave::Regular(_), false) => stations::<true, false>(inst, &k, strips),
+        (Wave::Regular(_), true) => stations::<true, true>(inst, &k, strips),
     }
 }
 
@@ -310,7 +326,6 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
     inst: &Instant,
     k: &Consts,
     strips: &UniformStrips,
-    hull: &PrismaticHull,
 ) -> ForceIntegrals {
     let xs = strips.stations_m();
     let ctr = strips.transom_factors();
@@ -323,7 +338,14 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
     };
     let delta = wk * w * inst.cos_theta;
     let step = delta.sin_cos();
-    let chunk = (LANES as f64 * delta).sin_cos();
+    // The chunk's rotation, LANES = 2³ steps, by three angle doublings.
+    let mut chunk = step;
+    for _ in 0..3 {
+        chunk = (
+            2.0 * chunk.0 * chunk.1,
+            (chunk.1 - chunk.0) * (chunk.1 + chunk.0),
+        );
+    }
     let mut phase = Phase {
         s: [0.0; LANES],
         c: [0.0; LANES],
@@ -362,7 +384,7 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
         }
         chunk_sums::<REGULAR, DECAY>(k, &x, &c, w, &valid, &phase, &mut sums);
     }
-    sums.finish(hull.deadrise_rad.cos())
+    sums.finish(k)
 }
 
 /// One chunk's contributions (MODEL.md's section formulas, lane by lane).
@@ -438,23 +460,22 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool>(
         } else {
             k.ar0 + k.beam * h
         };
-        let (b_dot, b_slope) = if chine_dry {
-            (h_dot * k.cot, dh_dx * k.cot)
+        let (b_dot2, b_slope2) = if chine_dry {
+            (h_dot * k.cot2, dh_dx * k.cot2)
         } else {
             (0.0, 0.0)
         };
-        // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x'.
-        let k2b = k.k2 * b;
-        let m_a = k.k1 * b * b;
-        let m_a_dot = k2b * b_dot;
-        let m_a_slope = k2b * b_slope;
+        // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x', all over k1.
+        let m_a = b * b;
+        let m_a_dot = b * b_dot2;
+        let m_a_slope = b * b_slope2;
         // Relative velocities U, V, the known part of V̇ and ∂V/∂x'.
         let rel = k.z_dot - ww;
         let u = k.uct - rel * k.st;
         let v = k.ust + rel * k.ct - k.td * x;
         let v_dot_known = k.td * u - ww_dot * k.ct;
         let dv_dx = -k.td - ww_slope;
-        // f_h (known part), f_cfd, f_b.
+        // f_h (known part, over k1), f_cfd (over k3), f_b (over k4).
         let momentum = if k.exit_rule & (h_dot < 0.0) {
             0.0
         } else {
@@ -462,8 +483,8 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool>(
         };
         let f_h = momentum + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
         let v2 = v * if k.signed { v.abs() } else { v };
-        let f_cfd = k.k3 * b * v2;
-        let f_b = k.k4 * area;
+        let f_cfd = b * v2;
+        let f_b = area;
         // Weights: w C_tr for f_h and f_cfd, w (or w C_tr) for buoyancy, zero where dry.
         let wc = if wet { w * c_tr[l] } else { 0.0 };
         let wv = if wet { w } else { 0.0 };
@@ -524,11 +545,14 @@ mod tests {
         // reproduce the baseline build bit for bit, so results do not depend on the CPU.
         for (sections, options) in [
             (200, ModelOptions::default()),
-            (37, ModelOptions {
-                orbital_depth_decay: true,
-                exit_rule: true,
-                ..ModelOptions::default()
-            }),
+            (
+                37,
+                ModelOptions {
+                    orbital_depth_decay: true,
+                    exit_rule: true,
+                    ..ModelOptions::default()
+                },
+            ),
         ] {
             let model = preset_b_like(sections, options);
             #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
@@ -549,7 +573,10 @@ mod tests {
                     }
                     if std::arch::is_x86_feature_detected!("avx512f") {
                         // SAFETY: AVX-512F is present (checked on the line above).
-                        assert_eq!(unsafe { integrate_avx512(&inst, &model.hull, strips) }, base);
+                        assert_eq!(
+                            unsafe { integrate_avx512(&inst, &model.hull, strips) },
+                            base
+                        );
                     }
                 }
             }
