@@ -1,6 +1,7 @@
 //! A fixed workload for instruction counts (callgrind), which, unlike timings, do not depend on
 //! what else the machine is doing. `rhs_workload` evaluates the 64 sampled states of preset B in
-//! the seed's wave `REPS` times; `march_workload` marches preset B `STEPS` RK4 steps. Run
+//! the seed's wave `REPS` times; `march_workload` marches preset B `STEPS` RK4 steps;
+//! `run_case_workload` is one whole `run_case` of the one-run benchmark's case. Run
 //! (benches/README.md):
 //!
 //! ```sh
@@ -32,6 +33,15 @@ fn rhs_workload(model: &PlaningModel, states: &[(f64, State)]) -> f64 {
         }
     }
     acc
+}
+
+#[inline(never)]
+fn run_case_workload(case: &planing::io::case::Case) -> f64 {
+    planing::run::run_case(case)
+        .expect("preset B runs")
+        .response
+        .expect("a wave run has a response")
+        .heave_rao
 }
 
 #[inline(never)]
@@ -79,5 +89,12 @@ fn main() {
     println!(
         "march_workload: {STEPS} RK4 steps, {evaluations} evaluations x {stations} stations = {march_stations} station evaluations, {:.2} ns each (wall clock)",
         1e9 * march_s / march_stations
+    );
+
+    let clock = Instant::now();
+    black_box(run_case_workload(&case));
+    println!(
+        "run_case_workload: one whole run_case, {:.1} ms (wall clock)",
+        1e3 * clock.elapsed().as_secs_f64()
     );
 }

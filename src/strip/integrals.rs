@@ -2,9 +2,9 @@
 //! (Appendix A, eqs. A5–A19) and the cross-flow and buoyancy totals, gathered in one pass over
 //! the quadrature's nodes.
 
-use super::kernel::integrate_uniform;
 use super::quadrature::Quadrature;
 use super::section::{Instant, SectionForces, section_forces};
+use super::simd::integrate_uniform;
 use crate::hull::PrismaticHull;
 use serde::Serialize;
 

@@ -10,15 +10,18 @@
 //!   the end, so the result does not depend on the instruction set.
 //! - **Wave phase by rotation.** On uniform strips `x'_i = x'_0 + i Δx'`, so the phase
 //!   `k x_k + ω t` with `x_k = x_G + x' cosθ + VCG sinθ` advances by `k Δx' cosθ` per station.
-//!   One `sin_cos` anchors the first station and one gives the step; the rest are rotations
+//!   One `sin_cos` anchors the first station and one gives the step (the chunk's step follows
+//!   by three angle doublings); the rest are rotations
 //!   `(s, c) ← (s cos δ + c sin δ, c cos δ − s sin δ)`. The anchor is renewed every
 //!   [`ANCHOR_STATIONS`] stations, which bounds the rotation's round-off at ≈ 1e-14.
 //! - **Dry stations skipped.** A chunk whose keel is dry at every station (h ≤ 0) stops after
 //!   its immersion.
-//! - **Constants hoisted.** Everything that is the same at every station (ρ, C_m, the wave's
-//!   amplitude factors, 1/cosθ, the linear parts of x_k, z_k, ẋ_k and ḋ) is formed once.
-//! - **Instruction sets.** On x86-64 the same code is also compiled for AVX2 and AVX-512F and
-//!   chosen at run time; no fused multiply–add is used, so every path gives bit-identical
+//! - **Constants hoisted.** Everything that is the same at every station (the wave's amplitude
+//!   factors, 1/cosθ, the linear parts of x_k, z_k, ẋ_k and ḋ) is formed once per evaluation,
+//!   and the constant factors of m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g)
+//!   multiply the sums once at the end instead of every station.
+//! - **Instruction sets.** `simd.rs` compiles [`body`] for the baseline, AVX2 and AVX-512F and
+//!   picks one at run time; no fused multiply–add is used, so every path gives bit-identical
 //!   results.
 
 use super::integrals::ForceIntegrals;
@@ -30,10 +33,10 @@ use crate::waves::Wave;
 use std::f64::consts::PI;
 
 /// Stations per chunk: one AVX-512 register of f64, two AVX2 registers.
-pub(crate) const LANES: usize = 8;
+const LANES: usize = 8;
 const _: () = assert!(LANES == 8, "the chunk rotation doubles three times");
 /// Stations between exact `sin_cos` anchors of the wave phase.
-pub(crate) const ANCHOR_STATIONS: usize = 1024;
+const ANCHOR_STATIONS: usize = 1024;
 
 type V = [f64; LANES];
 
@@ -225,53 +228,9 @@ impl Consts {
     }
 }
 
-/// The integrals of `inst` over `strips`, on the widest instruction set this CPU has.
-pub(crate) fn integrate_uniform(
-    inst: &Instant,
-    hull: &PrismaticHull,
-    strips: &UniformStrips,
-) -> ForceIntegrals {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F (checked on the line above).
-            return unsafe { integrate_avx512(inst, hull, strips) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2 (checked on the line above).
-            return unsafe { integrate_avx2(inst, hull, strips) };
-        }
-    }
-    integrate_portable(inst, hull, strips)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-fn integrate_avx512(
-    inst: &Instant,
-    hull: &PrismaticHull,
-    strips: &UniformStrips,
-) -> ForceIntegrals {
-    body(inst, hull, strips)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn integrate_avx2(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
-    body(inst, hull, strips)
-}
-
-/// The baseline build (SSE2 on x86-64), also the reference for the wider paths.
-pub(crate) fn integrate_portable(
-    inst: &Instant,
-    hull: &PrismaticHull,
-    strips: &UniformStrips,
-) -> ForceIntegrals {
-    body(inst, hull, strips)
-}
-
+/// The whole kernel; inlined into each instruction set's entry point in `simd.rs`.
 #[inline(always)]
-fn body(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
+pub(super) fn body(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
     let k = Consts::new(inst, hull);
     match (inst.wave, inst.options.orbital_depth_decay) {
         (Wave::Calm, _) => stations::<false, false>(inst, &k, strips),
@@ -280,43 +239,61 @@ fn body(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIn
     }
 }
 
-/// The wave phase `(sin, cos)` over one chunk, advanced chunk by chunk by rotation.
+/// The wave phase `(sin, cos)` of `k x_k + ω t` over one chunk, advanced chunk by chunk by
+/// rotation and re-anchored exactly every [`ANCHOR_STATIONS`].
 struct Phase {
     s: V,
     c: V,
-    /// sin, cos of the phase step across a whole chunk.
+    /// Wavenumber k (rad/m) and frequency ω (rad/s).
+    k: f64,
+    om: f64,
+    /// sin, cos of the phase step between neighbouring stations and across a whole chunk.
+    step: (f64, f64),
     chunk: (f64, f64),
 }
 
 impl Phase {
-    /// Exact at station `x0` (the reference's own argument), rotated across the chunk.
-    #[inline(always)]
-    fn anchored(
-        inst: &Instant,
-        k: f64,
-        om: f64,
-        x0: f64,
-        step: (f64, f64),
-        chunk: (f64, f64),
-    ) -> Self {
-        let xk = inst.x_g_m + x0 * inst.cos_theta + inst.vcg_m * inst.sin_theta;
-        let (mut s0, mut c0) = (k * xk + om * inst.t_s).sin_cos();
-        let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES {
-            s[l] = s0;
-            c[l] = c0;
-            (s0, c0) = (s0 * step.1 + c0 * step.0, c0 * step.1 - s0 * step.0);
+    /// The phase of a wave `(k, ω)` over stations `width_m` apart at trim cosθ.
+    fn new(k: f64, om: f64, width_m: f64, cos_theta: f64) -> Self {
+        let step = (k * width_m * cos_theta).sin_cos();
+        // The chunk's rotation, LANES = 2³ steps, by three angle doublings.
+        let mut chunk = step;
+        for _ in 0..3 {
+            chunk = (
+                2.0 * chunk.0 * chunk.1,
+                (chunk.1 - chunk.0) * (chunk.1 + chunk.0),
+            );
         }
-        Self { s, c, chunk }
+        Self {
+            s: [0.0; LANES],
+            c: [0.0; LANES],
+            k,
+            om,
+            step,
+            chunk,
+        }
     }
 
+    /// Move to the chunk that starts at station index `j0`, position `x0`: exact there (the
+    /// reference's own argument) every [`ANCHOR_STATIONS`], else one chunk's rotation on.
     #[inline(always)]
-    fn advance(&mut self) {
-        let (sd, cd) = self.chunk;
-        for l in 0..LANES {
-            let (s, c) = (self.s[l], self.c[l]);
-            self.s[l] = s * cd + c * sd;
-            self.c[l] = c * cd - s * sd;
+    fn move_to_chunk(&mut self, inst: &Instant, j0: usize, x0: f64) {
+        if j0.is_multiple_of(ANCHOR_STATIONS) {
+            let xk = inst.x_g_m + x0 * inst.cos_theta + inst.vcg_m * inst.sin_theta;
+            let (mut s0, mut c0) = (self.k * xk + self.om * inst.t_s).sin_cos();
+            let (sd, cd) = self.step;
+            for l in 0..LANES {
+                self.s[l] = s0;
+                self.c[l] = c0;
+                (s0, c0) = (s0 * cd + c0 * sd, c0 * cd - s0 * sd);
+            }
+        } else {
+            let (sd, cd) = self.chunk;
+            for l in 0..LANES {
+                let (s, c) = (self.s[l], self.c[l]);
+                self.s[l] = s * cd + c * sd;
+                self.c[l] = c * cd - s * sd;
+            }
         }
     }
 }
@@ -336,30 +313,12 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
         Wave::Regular(r) => (r.wavenumber_rad_m, r.frequency_rad_s),
         Wave::Calm => (0.0, 0.0),
     };
-    let delta = wk * w * inst.cos_theta;
-    let step = delta.sin_cos();
-    // The chunk's rotation, LANES = 2³ steps, by three angle doublings.
-    let mut chunk = step;
-    for _ in 0..3 {
-        chunk = (
-            2.0 * chunk.0 * chunk.1,
-            (chunk.1 - chunk.0) * (chunk.1 + chunk.0),
-        );
-    }
-    let mut phase = Phase {
-        s: [0.0; LANES],
-        c: [0.0; LANES],
-        chunk,
-    };
+    let mut phase = Phase::new(wk, om, w, inst.cos_theta);
     let full = n / LANES;
     for ci in 0..full {
         let j0 = ci * LANES;
         if REGULAR {
-            if j0 % ANCHOR_STATIONS == 0 {
-                phase = Phase::anchored(inst, wk, om, xs[j0], step, chunk);
-            } else {
-                phase.advance();
-            }
+            phase.move_to_chunk(inst, j0, xs[j0]);
         }
         let x: &V = xs[j0..j0 + LANES].try_into().expect("chunk of LANES");
         let c: &V = ctr[j0..j0 + LANES].try_into().expect("chunk of LANES");
@@ -369,11 +328,7 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
     if rest > 0 {
         let j0 = full * LANES;
         if REGULAR {
-            if j0 % ANCHOR_STATIONS == 0 {
-                phase = Phase::anchored(inst, wk, om, xs[j0], step, chunk);
-            } else {
-                phase.advance();
-            }
+            phase.move_to_chunk(inst, j0, xs[j0]);
         }
         // Pad the last chunk with its last station, masked out.
         let (mut x, mut c, mut valid) = ([xs[n - 1]; LANES], [1.0; LANES], [false; LANES]);
@@ -512,74 +467,5 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool>(
         s[VOLUME][l] += wv * area;
         s[HALF_BEAMS][l] += wv * b;
         s[KEEL][l] += wv;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::dynamics::PlaningModel;
-    use crate::model::ModelOptions;
-    use crate::strip::Quadrature;
-    use crate::water::Water;
-    use crate::waves::RegularWave;
-
-    fn preset_b_like(sections: usize, options: ModelOptions) -> PlaningModel {
-        let hull = PrismaticHull {
-            length_m: 1.15,
-            beam_m: 0.23,
-            deadrise_rad: 20f64.to_radians(),
-            lcg_from_transom_m: 0.44,
-            vcg_m: 0.06,
-            mass_kg: 7.39,
-            gyradius_m: 0.29235,
-        };
-        let water = Water::default();
-        let wave = Wave::Regular(RegularWave::new(0.0255, 3.45, water.gravity_m_s2));
-        PlaningModel::new(hull, water, 6.0, wave, options, sections, 1.2)
-    }
-
-    #[test]
-    fn every_instruction_set_gives_bit_identical_integrals() {
-        // No fused multiply–add and sums by lane in a fixed order: the vector paths must
-        // reproduce the baseline build bit for bit, so results do not depend on the CPU.
-        for (sections, options) in [
-            (200, ModelOptions::default()),
-            (
-                37,
-                ModelOptions {
-                    orbital_depth_decay: true,
-                    exit_rule: true,
-                    ..ModelOptions::default()
-                },
-            ),
-        ] {
-            let model = preset_b_like(sections, options);
-            #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
-            let Quadrature::Uniform(strips) = &model.quadrature else {
-                unreachable!("PlaningModel::new builds uniform strips")
-            };
-            for i in 0..16 {
-                let t = 0.15 * i as f64;
-                let y = [-0.01 + 0.001 * i as f64, 0.07, 0.1, -0.3];
-                let inst = model.instant(t, &y);
-                let base = integrate_portable(&inst, &model.hull, strips);
-                assert_eq!(integrate_uniform(&inst, &model.hull, strips), base);
-                #[cfg(target_arch = "x86_64")]
-                {
-                    if std::arch::is_x86_feature_detected!("avx2") {
-                        // SAFETY: AVX2 is present (checked on the line above).
-                        assert_eq!(unsafe { integrate_avx2(&inst, &model.hull, strips) }, base);
-                    }
-                    if std::arch::is_x86_feature_detected!("avx512f") {
-                        // SAFETY: AVX-512F is present (checked on the line above).
-                        assert_eq!(
-                            unsafe { integrate_avx512(&inst, &model.hull, strips) },
-                            base
-                        );
-                    }
-                }
-            }
-        }
     }
 }

@@ -1,14 +1,18 @@
 //! Strip theory: one section's kinematics and forces ([`section`]), Garme's transom factor
 //! ([`transom`]), the quadrature over stations ([`quadrature`]) and the force integrals
-//! C_A … C_R ([`integrals`]).
+//! C_A … C_R ([`integrals`]); over uniform strips the integrals take a vectorised kernel
+//! (`kernel.rs`, the same formulas station-parallel) on the widest instruction set the CPU has
+//! (`simd.rs`).
 
 pub mod integrals;
 mod kernel;
 pub mod quadrature;
 pub mod section;
+mod simd;
 pub mod transom;
 
 pub use integrals::{ForceIntegrals, distribution, integrate, integrate_by_node};
 pub use quadrature::{Quadrature, UniformStrips};
 pub use section::{Instant, SectionForces, section_forces};
+pub use simd::{SimdPath, simd_path};
 pub use transom::TransomCorrection;
