@@ -187,7 +187,8 @@ pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> Section
     let u = inst.speed_m_s * ct - rel * st;
     let v = inst.speed_m_s * st + rel * ct - td * x_m;
     let v_dot_known = -ww_dot * ct + td * u;
-    let dv_dx = -td - ww_slope;
+    // ∂V/∂x' = −θ̇ − cosθ ∂w_w/∂x' (MODEL.md), with ∂w_w/∂x' = cosθ ∂w_w/∂x already.
+    let dv_dx = -td - ct * ww_slope;
 
     // f_h = ṁ_a V + m_a V̇ − U (V ∂m_a/∂x' + m_a ∂V/∂x'), exit rule optional.
     let momentum_rate = if o.exit_rule && h_dot < 0.0 {
