@@ -30,8 +30,14 @@ fn added_mass_matrix_is_symmetric_positive_definite_over_attitudes() {
                 let e = m.evaluate(t, &[z, theta, zd, td]);
                 let ig = &e.integrals;
                 assert!(ig.c_a >= 0.0 && ig.c_n >= 0.0);
-                assert!(ig.c_a * ig.c_n >= ig.c_d * ig.c_d * (1.0 - 1e-12), "Cauchy–Schwarz fails at z {z}, θ {theta}");
-                assert!(e.mass_matrix.is_positive_definite(), "not positive definite at z {z}, θ {theta}");
+                assert!(
+                    ig.c_a * ig.c_n >= ig.c_d * ig.c_d * (1.0 - 1e-12),
+                    "Cauchy–Schwarz fails at z {z}, θ {theta}"
+                );
+                assert!(
+                    e.mass_matrix.is_positive_definite(),
+                    "not positive definite at z {z}, θ {theta}"
+                );
                 if ig.c_a > 0.0 {
                     wet += 1;
                 }
@@ -52,22 +58,32 @@ fn seed_appendix_assembly_matches_the_direct_sum() {
     let (u0, zd, td) = (m.speed_m_s, y[2], y[3]);
     let (zdd, tdd) = (e.z_ddot_m_s2, e.theta_ddot_rad_s2);
     // A20 inner bracket (ẍ_G = 0, towed): F_h from the named integrals.
-    let f_h = u0 * co * td * c.c_a + zdd * co * c.c_a - zd * s * td * c.c_a - co * c.c_b + s * td * c.c_c
+    let f_h = u0 * co * td * c.c_a + zdd * co * c.c_a - zd * s * td * c.c_a - co * c.c_b
+        + s * td * c.c_c
         - tdd * c.c_d
         + c.c_e
         - c.c_f
         + co * c.c_g
         + td * c.c_h;
     // A21: M_h from the named integrals.
-    let m_h = u0 * co * td * c.c_d + zdd * co * c.c_d - zd * s * td * c.c_d - co * c.c_k + s * td * c.c_m
+    let m_h = u0 * co * td * c.c_d + zdd * co * c.c_d - zd * s * td * c.c_d - co * c.c_k
+        + s * td * c.c_m
         - tdd * c.c_n
         + c.c_o
         - c.c_p
         + co * c.c_q
         + td * c.c_r;
     let scale = m.weight_n();
-    assert!((f_h - e.f_h_n).abs() < SUM_ORDER_REL * scale, "F_h {f_h} vs {}", e.f_h_n);
-    assert!((m_h - e.m_h_n_m).abs() < SUM_ORDER_REL * scale, "M_h {m_h} vs {}", e.m_h_n_m);
+    assert!(
+        (f_h - e.f_h_n).abs() < SUM_ORDER_REL * scale,
+        "F_h {f_h} vs {}",
+        e.f_h_n
+    );
+    assert!(
+        (m_h - e.m_h_n_m).abs() < SUM_ORDER_REL * scale,
+        "M_h {m_h} vs {}",
+        e.m_h_n_m
+    );
     // And the accelerations satisfy the equations of motion with these totals.
     let hull = &m.hull;
     let lhs_z = hull.mass_kg * zdd;

@@ -25,7 +25,9 @@ fn displaced_volume_equals_the_hulls_for_every_preset() {
         let w = case.hull.mass_kg * case.water.gravity_m_s2;
         assert!((rest.evaluation.integrals.f_b_n - w).abs() < VOLUME_REL_TOL * w);
         assert!(rest.evaluation.friction_n == 0.0 && rest.evaluation.integrals.f_cfd_n == 0.0);
-        assert!(rest.attitude.heave_m.is_finite() && rest.attitude.trim_rad.abs() < 10f64.to_radians());
+        assert!(
+            rest.attitude.heave_m.is_finite() && rest.attitude.trim_rad.abs() < 10f64.to_radians()
+        );
     }
 }
 
@@ -35,6 +37,10 @@ fn hull_at_rest_floats_deeper_than_when_planing() {
     for name in names() {
         let case = preset(name).unwrap().resolve().unwrap();
         let (_, report, _) = planing::run::calm_condition(&case).unwrap();
-        assert!(report.cg_rise_m > 0.0, "{name}: CG rise {} m", report.cg_rise_m);
+        assert!(
+            report.cg_rise_m > 0.0,
+            "{name}: CG rise {} m",
+            report.cg_rise_m
+        );
     }
 }

@@ -69,7 +69,10 @@ fn added_mass_is_payne_times_the_flat_lamina_value() {
     assert!((s.added_mass_kg_m - expected).abs() < ROUND_OFF_REL * expected);
     assert!((s.area_m2 - 0.02 * 0.02 / beta.tan()).abs() < ROUND_OFF_REL * s.area_m2);
     // A constant C_m scales it exactly.
-    let o2 = ModelOptions { added_mass_coefficient: AddedMassCoefficient::Constant(1.0), ..o };
+    let o2 = ModelOptions {
+        added_mass_coefficient: AddedMassCoefficient::Constant(1.0),
+        ..o
+    };
     let inst2 = instant(&calm, &o2, 0.0, [z, theta, 0.0, 0.0]);
     let s2 = section_forces(&inst2, &h.section_at(x), x);
     assert!((s2.added_mass_kg_m - expected / cm).abs() < ROUND_OFF_REL * expected / cm);
@@ -91,15 +94,34 @@ fn added_mass_rates_are_the_derivatives_of_added_mass() {
         section_forces(&inst, &h.section_at(x), x)
     };
     let s = at(0.0, x);
-    assert!(s.immersion_m > 0.0 && s.immersion_m < h.chine_height_m(), "station must be chine-dry: h = {}", s.immersion_m);
+    assert!(
+        s.immersion_m > 0.0 && s.immersion_m < h.chine_height_m(),
+        "station must be chine-dry: h = {}",
+        s.immersion_m
+    );
     let dt = 1e-6;
     let fd_t = (at(dt, x).added_mass_kg_m - at(-dt, x).added_mass_kg_m) / (2.0 * dt);
     let fd_x = (at(0.0, x + dt).added_mass_kg_m - at(0.0, x - dt).added_mass_kg_m) / (2.0 * dt);
     let fd_h = (at(dt, x).immersion_m - at(-dt, x).immersion_m) / (2.0 * dt);
     let scale = s.added_mass_kg_m;
-    assert!((s.added_mass_rate_kg_m_s - fd_t).abs() < FD_REL * scale, "ṁ_a {} vs {}", s.added_mass_rate_kg_m_s, fd_t);
-    assert!((s.added_mass_slope_kg_m2 - fd_x).abs() < FD_REL * scale, "∂m_a/∂x' {} vs {}", s.added_mass_slope_kg_m2, fd_x);
-    assert!((s.immersion_rate_m_s - fd_h).abs() < FD_REL, "ḣ {} vs {}", s.immersion_rate_m_s, fd_h);
+    assert!(
+        (s.added_mass_rate_kg_m_s - fd_t).abs() < FD_REL * scale,
+        "ṁ_a {} vs {}",
+        s.added_mass_rate_kg_m_s,
+        fd_t
+    );
+    assert!(
+        (s.added_mass_slope_kg_m2 - fd_x).abs() < FD_REL * scale,
+        "∂m_a/∂x' {} vs {}",
+        s.added_mass_slope_kg_m2,
+        fd_x
+    );
+    assert!(
+        (s.immersion_rate_m_s - fd_h).abs() < FD_REL,
+        "ḣ {} vs {}",
+        s.immersion_rate_m_s,
+        fd_h
+    );
 }
 
 #[test]

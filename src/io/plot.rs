@@ -11,9 +11,6 @@
 //! values are all equal are widened.
 
 mod axes;
-mod png;
-#[cfg(test)]
-mod png_decode;
 mod render;
 mod style;
 
@@ -399,8 +396,16 @@ fn rgb_buffer(
 }
 
 fn encode_png(size: (u32, u32), rgb: &[u8]) -> Result<Vec<u8>, PlotError> {
-    png::encode_rgb8(size.0, size.1, rgb)
-        .ok_or_else(|| PlotError::Draw("RGB buffer does not match the image size".to_owned()))
+    let draw_err = |e: png::EncodingError| PlotError::Draw(format!("PNG encoding: {e}"));
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, size.0, size.1);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header().map_err(draw_err)?;
+        writer.write_image_data(rgb).map_err(draw_err)?;
+    }
+    Ok(out)
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> Result<(), PlotError> {

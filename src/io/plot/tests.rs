@@ -1,4 +1,27 @@
-use super::png_decode::decode_png;
+/// A decoded RGB image.
+struct Image {
+    width: u32,
+    height: u32,
+    rgb: Vec<u8>,
+}
+
+/// Decode an 8-bit RGB PNG with the `png` crate.
+fn decode_png(bytes: &[u8]) -> Result<Image, String> {
+    let mut reader = png::Decoder::new(bytes)
+        .read_info()
+        .map_err(|e| e.to_string())?;
+    let mut rgb = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut rgb).map_err(|e| e.to_string())?;
+    if info.color_type != png::ColorType::Rgb {
+        return Err(format!("colour type {:?}", info.color_type));
+    }
+    rgb.truncate(info.buffer_size());
+    Ok(Image {
+        width: info.width,
+        height: info.height,
+        rgb,
+    })
+}
 use super::style::{MARKER_SHAPES, PALETTE, marker_vertices};
 use super::*;
 
