@@ -21,19 +21,24 @@ pub struct CaseArgs {
     #[arg(long, value_name = "NAME")]
     pub preset: Option<String>,
     /// Forward speed (m/s), replacing the case's [speed].
-    #[arg(long, value_name = "M_S", conflicts_with = "v_over_sqrt_l")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "M_S",
+        conflicts_with = "v_over_sqrt_l"
+    )]
     pub speed_m_s: Option<f64>,
     /// Forward speed as V/√L (knots/√feet), replacing the case's [speed].
-    #[arg(long, value_name = "RATIO")]
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
     pub v_over_sqrt_l: Option<f64>,
     /// Regular-wave height over beam H/B (with --lambda-over-l puts a calm case into waves).
-    #[arg(long, value_name = "RATIO")]
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
     pub h_over_b: Option<f64>,
     /// Regular-wave length over hull length λ/L.
-    #[arg(long, value_name = "RATIO")]
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
     pub lambda_over_l: Option<f64>,
     /// Time step (s).
-    #[arg(long, value_name = "S")]
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub dt: Option<f64>,
     /// Number of stations.
     #[arg(long, value_name = "N")]
@@ -42,7 +47,7 @@ pub struct CaseArgs {
     #[arg(long, value_name = "NAME")]
     pub integrator: Option<String>,
     /// Simulated duration (s).
-    #[arg(long, value_name = "S")]
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub duration: Option<f64>,
 }
 
