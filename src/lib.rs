@@ -25,9 +25,11 @@
 //! | [`simulate`] | a time-marched run: ramp, history, divergence checks |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`analysis`] | peaks, statistics, steady state, RMSE |
+//! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`io`] | case files, presets, output files, plots |
 
 pub mod analysis;
+pub mod calm;
 pub mod dynamics;
 pub mod equilibrium;
 pub mod hull;

@@ -13,6 +13,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(args) => cli::run::run(args),
+        Command::Calm(args) => cli::calm::run(args),
         Command::Presets { name } => presets_command(name.as_deref()),
     };
     match result {

@@ -17,7 +17,8 @@ pub struct CaseArgs {
         conflicts_with = "preset"
     )]
     pub case: Option<PathBuf>,
-    /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m.
+    /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m (seed Table 1),
+    /// fridsma-a-r1275, fridsma-b-r1275 (Fridsma's own particulars).
     #[arg(long, value_name = "NAME")]
     pub preset: Option<String>,
     /// Forward speed (m/s), replacing the case's [speed].

@@ -1,6 +1,7 @@
 //! Command-line definitions: one struct per subcommand, each with a short function that calls
 //! the library.
 
+pub mod calm;
 pub mod case_args;
 pub mod run;
 
@@ -19,6 +20,9 @@ pub enum Command {
     /// Run one case: calm running attitude, then a time-marched run; writes history.csv and
     /// summary.json.
     Run(run::RunArgs),
+    /// Calm-water speed sweep: steady trim, CG rise and R_T/Δ beside Savitsky (1964), and
+    /// whether the calm run porpoises; writes calm.csv, plots and summary.json.
+    Calm(calm::CalmArgs),
     /// List the built-in presets, or print one as a case file.
     Presets {
         /// Print this preset as TOML.

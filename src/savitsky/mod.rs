@@ -90,6 +90,12 @@ pub struct SavitskyResult {
     pub resistance_n: f64,
     /// `R_T / Δ`.
     pub resistance_over_weight: f64,
+    /// Pressure part of R_T, the horizontal component of the bottom pressure resultant,
+    /// `N sinτ`, N (the same split as the model's `(F_h + F_cfd) sinθ`, MODEL.md "Totals").
+    pub pressure_resistance_n: f64,
+    /// Friction part of R_T, the horizontal component of the bottom friction, `D_f cosτ`, N
+    /// (the model's `D cosθ`). `N sinτ + D_f cosτ = Δ tanτ + D_f/cosτ = R_T`.
+    pub friction_resistance_n: f64,
     /// Depth of G below the calm surface (z down; negative when G is above it), m:
     /// `z_G = L_k sinτ − LCG sinτ − VCG cosτ`, the keel at the transom being `L_k sinτ` deep.
     pub cg_depth_m: f64,
@@ -97,6 +103,15 @@ pub struct SavitskyResult {
     pub in_range: bool,
     /// Each violated range condition, with its numbers.
     pub range_notes: Vec<String>,
+}
+
+impl SavitskyResult {
+    /// Rise of G above the hull floating at rest, m (up positive): `z_G,rest − z_G`, with
+    /// `rest_cg_depth_m` the depth of G below the calm surface at rest (z down), which the caller
+    /// computes (Savitsky's relations say nothing about the hull at rest).
+    pub fn cg_rise_m(&self, rest_cg_depth_m: f64) -> f64 {
+        rest_cg_depth_m - self.cg_depth_m
+    }
 }
 
 /// Why a Savitsky prediction could not be made.
@@ -195,6 +210,8 @@ pub fn savitsky(input: &SavitskyInput) -> Result<SavitskyResult, SavitskyError> 
         normal_force_n: at.normal_force_n,
         resistance_n,
         resistance_over_weight: resistance_n / input.weight_n,
+        pressure_resistance_n: at.normal_force_n * sin_t,
+        friction_resistance_n: at.friction_n * cos_t,
         cg_depth_m,
         in_range: true,
         range_notes: Vec::new(),

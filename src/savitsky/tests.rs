@@ -225,7 +225,25 @@ fn resistance_equals_horizontal_force_balance() {
         assert!(rel(r.resistance_n, model) < CLOSED_FORM_TOL);
         assert!(rel(r.resistance_n, horizontal) < CLOSED_FORM_TOL);
         assert!(rel(r.resistance_over_weight, r.resistance_n / c.weight_n) < CLOSED_FORM_TOL);
+        // The split: pressure N sinτ plus friction D_f cosτ, each as defined, summing to R_T.
+        assert!(rel(r.pressure_resistance_n, r.normal_force_n * s) < CLOSED_FORM_TOL);
+        assert!(rel(r.friction_resistance_n, r.friction_n * co) < CLOSED_FORM_TOL);
+        assert!(
+            rel(
+                r.pressure_resistance_n + r.friction_resistance_n,
+                r.resistance_n
+            ) < CLOSED_FORM_TOL
+        );
     }
+}
+
+#[test]
+fn cg_rise_is_measured_from_the_callers_rest_depth() {
+    // Rise up = rest depth − running depth (z down): a running G 1 cm shallower than at rest
+    // has risen 1 cm.
+    let r = savitsky(&fridsma_like(6.0)).unwrap();
+    let rest = r.cg_depth_m + 0.01;
+    assert!((r.cg_rise_m(rest) - 0.01).abs() < CLOSED_FORM_TOL);
 }
 
 #[test]

@@ -1,0 +1,273 @@
+//! `planing calm`: a calm-water speed sweep, the model beside Savitsky (1964), with the
+//! porpoising verdict at every speed; writes calm.csv, the trim/rise/resistance plots and
+//! summary.json.
+
+use super::case_args::CaseArgs;
+use anyhow::Result;
+use clap::Args;
+use planing::calm::measured;
+use planing::calm::plots::{charts, particulars_label, write_plots};
+use planing::calm::porpoising::PorpoisingSettings;
+use planing::calm::speeds::{SpeedRange, SpeedUnit, below_planing_warning};
+use planing::calm::summary::{CalmSummary, SummaryInputs};
+use planing::calm::{CalmRow, sweep};
+use planing::io::case::CaseError;
+use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::presets;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Default simulated time of each speed's calm march (s).
+const DEFAULT_MARCH_S: f64 = 20.0;
+
+#[derive(Args, Debug)]
+pub struct CalmArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Speeds as Fridsma's V/√L (knots/√feet): FROM:TO:STEP, e.g. 4:6:0.5 (TO included when
+    /// it is a whole number of steps).
+    #[arg(
+        long,
+        value_name = "FROM:TO:STEP",
+        required_unless_present = "speeds_m_s",
+        conflicts_with = "speeds_m_s"
+    )]
+    pub speeds: Option<String>,
+    /// Speeds in m/s: FROM:TO:STEP.
+    #[arg(long, value_name = "FROM:TO:STEP")]
+    pub speeds_m_s: Option<String>,
+    /// Output directory (created); default out/<case name>-calm.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Resume an interrupted sweep from the journal in the output directory: speeds already
+    /// finished there (same case and settings) are not run again.
+    #[arg(long)]
+    pub resume: bool,
+    /// Pitch double amplitude (deg) above which a calm run's cycles count as porpoising.
+    #[arg(long, value_name = "DEG", default_value_t = 0.1)]
+    pub porpoising_threshold_deg: f64,
+    /// Number of final cycles that must all exceed the threshold.
+    #[arg(long, value_name = "N", default_value_t = 5)]
+    pub porpoising_cycles: usize,
+    /// Start transient left out of the judged window (s); default half the march
+    /// (the march lasts --duration, default 20 s).
+    #[arg(long, value_name = "S")]
+    pub transient: Option<f64>,
+    /// Initial pitch disturbance from the steady attitude (deg).
+    #[arg(long, value_name = "DEG", default_value_t = 0.2)]
+    pub disturbance_deg: f64,
+}
+
+/// File names inside the output directory.
+const CSV_NAME: &str = "calm.csv";
+const SUMMARY_NAME: &str = "summary.json";
+const JOURNAL_NAME: &str = "calm-journal.jsonl";
+
+fn invalid(field: &str, value: impl ToString, allowed: impl ToString) -> CaseError {
+    CaseError::Invalid {
+        field: field.to_owned(),
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
+
+pub fn run(args: &CalmArgs) -> Result<()> {
+    let clock = Instant::now();
+    let c = &args.case;
+    if c.speed_m_s.is_some() || c.v_over_sqrt_l.is_some() {
+        return Err(invalid(
+            "--speed-m-s/--v-over-sqrt-l",
+            "given",
+            "not with calm: give the speeds with --speeds or --speeds-m-s",
+        )
+        .into());
+    }
+    if c.h_over_b.is_some() || c.lambda_over_l.is_some() {
+        return Err(invalid(
+            "--h-over-b/--lambda-over-l",
+            "given",
+            "not with calm: calm sweeps run in calm water",
+        )
+        .into());
+    }
+    let (text, unit, flag) = match (&args.speeds, &args.speeds_m_s) {
+        (Some(t), _) => (t, SpeedUnit::VOverSqrtL, "--speeds"),
+        (None, Some(t)) => (t, SpeedUnit::MetresPerSecond, "--speeds-m-s"),
+        (None, None) => unreachable!("clap requires --speeds or --speeds-m-s"),
+    };
+    let range =
+        SpeedRange::parse(text, unit).map_err(|e| invalid(flag, format!("\"{text}\""), e))?;
+
+    let mut warnings = Vec::new();
+    let mut file = c.case_file()?;
+    if file.wave.take().is_some() {
+        warnings.push("the case's [wave] is ignored: calm sweeps run in calm water".to_owned());
+    }
+    let duration_s = *file.numerics.duration_s.get_or_insert(DEFAULT_MARCH_S);
+    let case = file.resolve()?;
+    let settings = PorpoisingSettings {
+        duration_s,
+        transient_s: args.transient.unwrap_or(0.5 * duration_s),
+        disturbance_rad: args.disturbance_deg.to_radians(),
+        threshold_rad: args.porpoising_threshold_deg.to_radians(),
+        cycles: args.porpoising_cycles,
+    };
+    settings.validate(case.numerics.dt_s).map_err(|e| {
+        let flag = match e.field {
+            "duration_s" => "--duration",
+            "transient_s" => "--transient",
+            "disturbance_rad" => "--disturbance-deg",
+            "threshold_rad" => "--porpoising-threshold-deg",
+            _ => "--porpoising-cycles",
+        };
+        invalid(flag, e.value, e.allowed)
+    })?;
+    let speeds = range.speeds_m_s(case.hull.length_m);
+    if let Some(w) = below_planing_warning(
+        &speeds,
+        case.hull.length_m,
+        case.hull.beam_m,
+        case.water.gravity_m_s2,
+    ) {
+        warnings.push(w);
+    }
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+
+    let (particulars, measured_points) = match &c.preset {
+        Some(name) => (
+            presets::particulars(name).unwrap_or("case-file"),
+            presets::fridsma_model(name)
+                .map(measured::points_for)
+                .unwrap_or_default(),
+        ),
+        None => ("case-file", Vec::new()),
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-calm", case.name)));
+    create_dir(&out)?;
+    let journal = out.join(JOURNAL_NAME);
+    let resumed = args.resume && journal.exists();
+    let result = sweep(
+        &case,
+        &speeds,
+        &settings,
+        particulars,
+        Some(&journal),
+        args.resume,
+    )?;
+
+    for r in &result.rows {
+        if r.savitsky_in_range != Some(true) && !r.savitsky_notes.is_empty() {
+            eprintln!(
+                "warning: Savitsky at V/√L {:.2}: {}",
+                r.v_over_sqrt_l, r.savitsky_notes
+            );
+        }
+        if !r.model_notes.is_empty() {
+            eprintln!(
+                "warning: model at V/√L {:.2}: {}",
+                r.v_over_sqrt_l, r.model_notes
+            );
+        }
+        if !r.error.is_empty() {
+            eprintln!("warning: model at V/√L {:.2}: {}", r.v_over_sqrt_l, r.error);
+        }
+    }
+    write_csv(&out.join(CSV_NAME), &result.rows)?;
+    let plot_files = write_plots(
+        &out,
+        &charts(&case, particulars, &result.rows, &measured_points),
+    )?;
+    let mut files = vec![CSV_NAME.to_owned()];
+    files.extend(
+        plot_files
+            .iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned())),
+    );
+    files.push(SUMMARY_NAME.to_owned());
+    let summary = CalmSummary::new(
+        &result,
+        SummaryInputs {
+            file: &file,
+            case: &case,
+            particulars,
+            range,
+            settings: &settings,
+            warnings,
+            resumed,
+            wall_time_s: clock.elapsed().as_secs_f64(),
+            files,
+        },
+    );
+    write_json(&out.join(SUMMARY_NAME), &summary)?;
+    print_table(&case.name, particulars, &result.rows);
+    match &summary.lowest_porpoising {
+        Some(l) => println!(
+            "lowest porpoising speed: V/√L {:.2} ({:.3} m/s), {:?}{}{}",
+            l.v_over_sqrt_l,
+            l.speed_m_s,
+            l.verdict,
+            l.pitch_double_amplitude_deg
+                .map(|d| format!(", pitch double amplitude {d:.3}°"))
+                .unwrap_or_default(),
+            match l.next_lower_v_over_sqrt_l {
+                Some(v) => format!("; V/√L {v:.2} does not porpoise"),
+                None => "; it is the lowest speed swept".to_owned(),
+            }
+        ),
+        None => println!(
+            "no porpoising at the speeds swept (threshold {} ° pitch double amplitude over {} cycles)",
+            args.porpoising_threshold_deg, args.porpoising_cycles
+        ),
+    }
+    println!(
+        "{} speeds, {:.2} s wall; wrote {}",
+        result.rows.len(),
+        summary.wall_time_s,
+        out.display()
+    );
+    Ok(())
+}
+
+fn cell(x: Option<f64>, digits: usize) -> String {
+    x.map(|v| format!("{v:.digits$}"))
+        .unwrap_or_else(|| "—".to_owned())
+}
+
+fn print_table(name: &str, particulars: &str, rows: &[CalmRow]) {
+    println!("{name} ({}), calm water:", particulars_label(particulars));
+    println!(
+        "{:>6} {:>7} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>5} | verdict (pitch DA deg, period s)",
+        "V/√L", "U m/s", "trim°", "rise/B", "R_T/Δ", "S trim°", "S rise/B", "S R_T/Δ", "S ok"
+    );
+    for r in rows {
+        println!(
+            "{:>6.2} {:>7.3} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>5} | {}{}",
+            r.v_over_sqrt_l,
+            r.speed_m_s,
+            cell(r.trim_deg, 3),
+            cell(r.cg_rise_over_beam, 4),
+            cell(r.resistance_over_weight, 4),
+            cell(r.savitsky_trim_deg, 3),
+            cell(r.savitsky_cg_rise_over_beam, 4),
+            cell(r.savitsky_resistance_over_weight, 4),
+            match r.savitsky_in_range {
+                Some(true) => "yes",
+                Some(false) => "no",
+                None => "—",
+            },
+            r.verdict
+                .map(|v| format!("{v:?}").to_lowercase())
+                .unwrap_or_else(|| "—".to_owned()),
+            match (r.pitch_double_amplitude_deg, r.porpoising_period_s) {
+                (Some(a), Some(p)) => format!(" ({a:.3}, {p:.3})"),
+                (Some(a), None) => format!(" ({a:.3})"),
+                _ => String::new(),
+            }
+        );
+    }
+}
