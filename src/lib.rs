@@ -26,6 +26,9 @@
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`analysis`] | peaks, statistics, steady state, RMSE |
 //! | [`io`] | case files, presets, output files, plots |
+//! | [`reference`] | embedded reference data (Fridsma 1969, Zarnick 1978) with provenance |
+//! | [`rao`] | regular-wave sweeps over λ/L and H/B (RAOs, phases, accelerations) |
+//! | [`validate`] | the validation report: calm water and regular waves against data |
 
 pub mod analysis;
 pub mod dynamics;
@@ -34,6 +37,8 @@ pub mod hull;
 pub mod integrate;
 pub mod io;
 pub mod model;
+pub mod rao;
+pub mod reference;
 pub mod roots;
 pub mod run;
 pub mod savitsky;
@@ -41,5 +46,6 @@ pub mod simulate;
 pub mod strip;
 pub mod sweep;
 pub mod units;
+pub mod validate;
 pub mod water;
 pub mod waves;

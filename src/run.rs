@@ -1,8 +1,18 @@
 //! One case end to end: the hull at rest, the steady calm running attitude and its stability,
 //! then (in waves) a time-marched run from that attitude with the amplitude ramped in, its
-//! history and its steady response.
+//! history and its steady response. A wave run stops once its response is steady (see
+//! [`response`]) or at its maximum duration.
 
-use crate::analysis::{AnalysisError, ExtremaStatistics, PeakStatistics, Series};
+mod response;
+#[cfg(test)]
+mod tests;
+
+pub use response::{
+    AccelStatistics, MIN_RESPONSE_CYCLES, MotionStatistics, Normalisation, Response, ResponseError,
+    ResponseTracker, Signals, SteadyReport, StopReason, SummaryStats, analyse,
+};
+
+use crate::analysis::{AnalysisError, SteadyCriterion};
 use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::equilibrium::{
     EquilibriumError, Stability, StabilitySettings, SteadyAttitude, calm_stability, steady_attitude,
@@ -26,13 +36,10 @@ pub enum RunError {
     March(#[from] MarchError),
     #[error("response analysis: {0}")]
     Analysis(#[from] AnalysisError),
-    #[error(
-        "duration {duration_s:.2} s leaves {cycles} whole encounter cycles after the ramp; need at least {needed}: raise numerics.duration_s"
-    )]
-    TooShort {
+    #[error("wave response after {duration_s:.2} s: {source}")]
+    Response {
         duration_s: f64,
-        cycles: usize,
-        needed: usize,
+        source: ResponseError,
     },
 }
 
@@ -63,41 +70,6 @@ pub struct EquilibriumReport {
     /// Where the calm march settles (mean of its final window).
     pub settled_trim_deg: f64,
     pub settled_heave_m: f64,
-}
-
-/// Steady response to a regular wave (MODEL.md normalisation).
-#[derive(Clone, Copy, Debug, Serialize)]
-pub struct Response {
-    /// Heave double amplitude / H.
-    pub heave_rao: f64,
-    /// Pitch double amplitude / (2πH/λ).
-    pub pitch_rao: f64,
-    /// Mean upward peak per encounter cycle at G and at the bow gauge (g).
-    pub cg_accel_g: f64,
-    pub bow_accel_g: f64,
-    /// Highest upward peak in the window (g).
-    pub cg_accel_highest_g: f64,
-    pub bow_accel_highest_g: f64,
-    pub encounter_frequency_rad_s: f64,
-    pub encounter_period_s: f64,
-    /// The analysed window and its whole encounter cycles.
-    pub window_start_s: f64,
-    pub window_end_s: f64,
-    pub cycles: usize,
-}
-
-/// The full-resolution signals a run keeps for analysis (every step).
-#[derive(Clone, Debug, Default)]
-pub struct Signals {
-    pub t_s: Vec<f64>,
-    /// Heave, up, relative to the calm attitude (m).
-    pub heave_up_m: Vec<f64>,
-    pub pitch_rad: Vec<f64>,
-    /// Upward accelerations (g).
-    pub cg_accel_g: Vec<f64>,
-    pub bow_accel_g: Vec<f64>,
-    /// Wave elevation at G (m, up).
-    pub wave_at_cg_m: Vec<f64>,
 }
 
 /// One row of history.csv.
@@ -199,13 +171,34 @@ pub fn calm_condition(
     Ok((eq, report, stab))
 }
 
-/// Fewest whole encounter cycles a response is taken over.
-pub const MIN_RESPONSE_CYCLES: usize = 3;
+/// The calm running condition of a case: its attitude, its report and its stability. It depends
+/// on the hull, speed, water, model options and numerics but not on the wave, so a sweep over
+/// waves can compute it once (see [`run_case_with`]).
+pub type CalmCondition = (SteadyAttitude, EquilibriumReport, Stability);
 
 /// Run a case: calm condition, then the time march (calm or in waves) and its response.
 pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
     let clock = Clock::now();
-    let (eq, report, stability) = calm_condition(case)?;
+    let calm = calm_condition(case)?;
+    let mut result = run_case_with(case, calm)?;
+    result.wall_time_s = clock.elapsed().as_secs_f64();
+    Ok(result)
+}
+
+/// The steady-state criterion of a case, `None` when detection is off.
+pub fn steady_criterion(case: &Case) -> Option<SteadyCriterion> {
+    (case.numerics.steady_cycles > 0).then(|| SteadyCriterion {
+        consecutive_cycles: case.numerics.steady_cycles,
+        rel_tol: case.numerics.steady_tolerance,
+        ..SteadyCriterion::default()
+    })
+}
+
+/// Run a case from its already computed calm condition (which must be `calm_condition(case)`
+/// or that of a case differing only in its wave). The wall time covers the march and analysis.
+pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunError> {
+    let clock = Clock::now();
+    let (eq, report, stability) = calm;
     let mut model = model_of(case);
     let n = &case.numerics;
     let steps = (n.duration_s / n.dt_s).round() as u64;
@@ -229,6 +222,26 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
     let z_eq = eq.attitude.heave_m;
     let wave = case.wave;
     let ramp_s = n.ramp_s;
+    let mut tracker = match case.wave {
+        Wave::Calm => None,
+        Wave::Regular(w) => {
+            let period = w.encounter_period_s(case.speed_m_s);
+            let norm = Normalisation {
+                height_m: w.height_m(),
+                slope_rad: w.wavenumber_rad_m * w.height_m(),
+                calm_trim_rad: eq.attitude.trim_rad,
+            };
+            let expected = ((n.duration_s - ramp_s) / period).ceil().max(0.0) as usize + 1;
+            Some(ResponseTracker::new(
+                ramp_s,
+                period,
+                norm,
+                steady_criterion(case),
+                expected,
+            )?)
+        }
+    };
+    let mut tracking_error = None;
     let (_, stats) = march(&mut model, n.integrator, n.dt_s, 0.0, y0, steps, |s| {
         let e: &Evaluation = s.evaluation;
         let y = s.state;
@@ -267,18 +280,28 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
             });
         }
         step += 1;
+        if let Some(tr) = tracker.as_mut() {
+            match tr.push(s.t_s, z_eq - y[HEAVE], y[PITCH], cg_up, bow_up) {
+                Ok(true) => return ControlFlow::Break(()),
+                Ok(false) => {}
+                Err(err) => {
+                    tracking_error = Some(err);
+                    return ControlFlow::Break(());
+                }
+            }
+        }
         ControlFlow::Continue(())
     })?;
-    let response = match case.wave {
-        Wave::Calm => None,
-        Wave::Regular(w) => Some(response_of(
-            &signals,
-            &w,
-            case.speed_m_s,
-            ramp_s,
-            n.duration_s,
-        )?),
-    };
+    if let Some(err) = tracking_error {
+        return Err(err.into());
+    }
+    let response = tracker
+        .map(|tr| tr.response(&signals))
+        .transpose()
+        .map_err(|source| RunError::Response {
+            duration_s: n.duration_s,
+            source,
+        })?;
     Ok(RunResult {
         case: case.clone(),
         equilibrium: report,
@@ -288,47 +311,5 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
         response,
         march: stats,
         wall_time_s: clock.elapsed().as_secs_f64(),
-    })
-}
-
-/// The steady response over the second half of the time after the ramp, in whole encounter
-/// cycles ending at the last sample.
-fn response_of(
-    s: &Signals,
-    w: &crate::waves::RegularWave,
-    speed_m_s: f64,
-    ramp_s: f64,
-    duration_s: f64,
-) -> Result<Response, RunError> {
-    let period = w.encounter_period_s(speed_m_s);
-    let end = *s.t_s.last().unwrap_or(&0.0);
-    let available = (end - ramp_s).max(0.0);
-    let cycles = ((0.5 * available) / period).floor() as usize;
-    if cycles < MIN_RESPONSE_CYCLES {
-        return Err(RunError::TooShort {
-            duration_s,
-            cycles,
-            needed: MIN_RESPONSE_CYCLES,
-        });
-    }
-    // Start so that `cycles` whole windows end just before the last sample.
-    let t0 = end - cycles as f64 * period - 1e-9 * period;
-    let heave = ExtremaStatistics::per_cycle(&Series::new(&s.t_s, &s.heave_up_m)?, t0, period)?;
-    let pitch = ExtremaStatistics::per_cycle(&Series::new(&s.t_s, &s.pitch_rad)?, t0, period)?;
-    let cg = PeakStatistics::per_cycle(&Series::new(&s.t_s, &s.cg_accel_g)?, t0, period)?;
-    let bow = PeakStatistics::per_cycle(&Series::new(&s.t_s, &s.bow_accel_g)?, t0, period)?;
-    let h = w.height_m();
-    Ok(Response {
-        heave_rao: heave.double_amplitude / h,
-        pitch_rao: pitch.double_amplitude / (w.wavenumber_rad_m * h),
-        cg_accel_g: cg.mean,
-        bow_accel_g: bow.mean,
-        cg_accel_highest_g: cg.highest,
-        bow_accel_highest_g: bow.highest,
-        encounter_frequency_rad_s: w.encounter_frequency_rad_s(speed_m_s),
-        encounter_period_s: period,
-        window_start_s: t0,
-        window_end_s: end,
-        cycles: cg.count,
     })
 }

@@ -2,7 +2,9 @@
 //! the library.
 
 pub mod case_args;
+pub mod rao;
 pub mod run;
+pub mod validate;
 
 use clap::{Parser, Subcommand};
 
@@ -19,6 +21,12 @@ pub enum Command {
     /// Run one case: calm running attitude, then a time-marched run; writes history.csv and
     /// summary.json.
     Run(run::RunArgs),
+    /// Run a case over a grid of regular waves (λ/L, H/B); writes rao.csv and the seed's
+    /// Figs 16–19 plot with Fridsma's and Zarnick's points.
+    Rao(rao::RaoArgs),
+    /// The validation report: calm water and regular waves for models A, B, J, M against
+    /// Fridsma (1969), Zarnick (1978) and Savitsky (1964); writes report.html.
+    Validate(validate::ValidateArgs),
     /// List the built-in presets, or print one as a case file.
     Presets {
         /// Print this preset as TOML.

@@ -75,6 +75,18 @@ fn print_summary(s: &RunSummary) {
             "waves: heave RAO {:.3}, pitch RAO {:.3}, CG accel {:.3} g, bow accel {:.3} g (mean upward peaks over {} cycles)",
             r.heave_rao, r.pitch_rao, r.cg_accel_g, r.bow_accel_g, r.cycles
         );
+        println!(
+            "phase to the crest at G: heave {:.1}°, pitch {:.1}°; {} at t = {:.2} s after {} cycles past the ramp",
+            r.heave_phase_deg,
+            r.pitch_phase_deg,
+            if r.steady.converged {
+                "steady"
+            } else {
+                "NOT steady (maximum duration reached)"
+            },
+            r.steady.stop_time_s,
+            r.steady.cycles_run
+        );
     }
     println!(
         "{} steps, {} rhs evaluations, {:.3} s wall",

@@ -15,6 +15,11 @@ use std::path::{Path, PathBuf};
 pub const MAX_WAVE_STEEPNESS: f64 = 1.0 / 7.0;
 /// Fewest stations accepted.
 pub const MIN_SECTIONS: usize = 2;
+/// Default maximum duration in waves with steady-state detection on, in encounter periods after
+/// the ramp: the run normally stops much earlier, once steady.
+pub const MAX_STEADY_PERIODS: f64 = 100.0;
+/// Default duration in waves with steady-state detection off, in encounter periods after the ramp.
+pub const FIXED_RUN_PERIODS: f64 = 20.0;
 
 /// A bad case: reading, parsing or a value out of range.
 #[derive(Debug, thiserror::Error)]
@@ -116,6 +121,12 @@ pub struct NumericsSpec {
     pub output_interval_s: f64,
     /// Encounter periods over which the wave amplitude ramps in (default 3).
     pub ramp_periods: f64,
+    /// Steady-state stop in waves: the run ends once K = `steady_cycles` consecutive encounter
+    /// cycles each change heave and pitch double amplitude and CG and bow upward peak by less
+    /// than `steady_tolerance` from the cycle before (default 5; 0 runs the whole duration).
+    pub steady_cycles: usize,
+    /// Relative tolerance of the steady-state test (default 0.005 = 0.5 %).
+    pub steady_tolerance: f64,
 }
 
 impl Default for NumericsSpec {
@@ -127,6 +138,8 @@ impl Default for NumericsSpec {
             sections: 100,
             output_interval_s: 0.01,
             ramp_periods: 3.0,
+            steady_cycles: 5,
+            steady_tolerance: 0.005,
         }
     }
 }
@@ -163,6 +176,9 @@ pub struct Numerics {
     pub ramp_periods: f64,
     /// Ramp duration, `ramp_periods × T_e` (s); 0 in calm water.
     pub ramp_s: f64,
+    /// Steady-state stop: K cycles (0 = off) and relative tolerance.
+    pub steady_cycles: usize,
+    pub steady_tolerance: f64,
 }
 
 /// A validated case in SI units and radians, ready to run.
@@ -353,9 +369,15 @@ impl CaseFile {
         }
         let period_s = wave.regular().map(|rw| rw.encounter_period_s(speed_m_s));
         let ramp_s = period_s.map_or(0.0, |p| n.ramp_periods * p);
+        positive("numerics.steady_tolerance", n.steady_tolerance)?;
+        let run_periods = if n.steady_cycles > 0 {
+            MAX_STEADY_PERIODS
+        } else {
+            FIXED_RUN_PERIODS
+        };
         let duration_s = match n.duration_s {
             Some(d) => positive("numerics.duration_s", d)?,
-            None => period_s.map_or(10.0, |p| (ramp_s + 20.0 * p).max(10.0)),
+            None => period_s.map_or(10.0, |p| (ramp_s + run_periods * p).max(10.0)),
         };
         if n.dt_s > duration_s {
             return Err(CaseError::invalid(
@@ -392,6 +414,8 @@ impl CaseFile {
                 output_interval_s: output_every_steps as f64 * n.dt_s,
                 ramp_periods: n.ramp_periods,
                 ramp_s,
+                steady_cycles: n.steady_cycles,
+                steady_tolerance: n.steady_tolerance,
             },
             model: *m,
         })

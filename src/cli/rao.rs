@@ -1,0 +1,167 @@
+//! `planing rao`: a case over a grid of regular waves; rao.csv and the seed's Figs 16–19 plot.
+
+use super::case_args::CaseArgs;
+use anyhow::Result;
+use clap::Args;
+use planing::io::output::{create_dir, write_csv};
+use planing::rao::grid::parse_list;
+use planing::rao::plot::{Curve, rao_panel};
+use planing::rao::{RaoError, RaoStudy, RaoSweep, run_study};
+use planing::reference::{H_OVER_B_MATCH, data_model_for, reference_data};
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+pub struct RaoArgs {
+    /// Case file (TOML); see examples/.
+    #[arg(
+        value_name = "CASE.toml",
+        required_unless_present = "preset",
+        conflicts_with = "preset"
+    )]
+    pub case: Option<PathBuf>,
+    /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m.
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// Wavelengths λ/L: a list 1,2,3 or a range FROM:TO:STEP.
+    #[arg(long, value_name = "LIST|FROM:TO:STEP")]
+    pub lambda_over_l: String,
+    /// Wave heights H/B (list or range); default the case's height, or 0.111 for a calm case.
+    #[arg(long, value_name = "LIST")]
+    pub h_over_b: Option<String>,
+    /// Forward speed (m/s), replacing the case's [speed].
+    #[arg(long, value_name = "M_S", conflicts_with = "v_over_sqrt_l")]
+    pub speed_m_s: Option<f64>,
+    /// Forward speed as V/√L (knots/√feet), replacing the case's [speed].
+    #[arg(long, value_name = "RATIO")]
+    pub v_over_sqrt_l: Option<f64>,
+    /// Time step (s).
+    #[arg(long, value_name = "S")]
+    pub dt: Option<f64>,
+    /// Number of stations.
+    #[arg(long, value_name = "N")]
+    pub sections: Option<usize>,
+    /// Integrator: pce, pca, rk4, rkm, rkf.
+    #[arg(long, value_name = "NAME")]
+    pub integrator: Option<String>,
+    /// Maximum simulated duration of each run (s); runs stop earlier once steady.
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Output directory (created); default out/<case name>-rao.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Reuse the finished runs recorded in <out>/rao.journal.jsonl.
+    #[arg(long)]
+    pub resume: bool,
+}
+
+pub fn run(args: &RaoArgs) -> Result<()> {
+    let clock = Instant::now();
+    let case_args = CaseArgs {
+        case: args.case.clone(),
+        preset: args.preset.clone(),
+        speed_m_s: args.speed_m_s,
+        v_over_sqrt_l: args.v_over_sqrt_l,
+        h_over_b: None,
+        lambda_over_l: None,
+        dt: args.dt,
+        sections: args.sections,
+        integrator: args.integrator.clone(),
+        duration: args.duration,
+    };
+    let file = case_args.case_file()?;
+    let study = RaoStudy {
+        label: file.name.clone().unwrap_or_else(|| "case".to_owned()),
+        lambda_over_l: parse_list("--lambda-over-l", &args.lambda_over_l)?,
+        h_over_b: match &args.h_over_b {
+            Some(s) => parse_list("--h-over-b", s)?,
+            None => Vec::new(),
+        },
+        file,
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-rao", study.label)));
+    create_dir(&out)?;
+    let sweep = match run_study(&study, Some(&out.join("rao.journal.jsonl")), args.resume) {
+        Err(RaoError::Case(e)) => return Err(e.into()),
+        other => other?,
+    };
+    write_csv(&out.join("rao.csv"), &sweep.rows)?;
+    write_plot(&sweep, &out)?;
+    print_table(&sweep);
+    println!(
+        "wrote {} (rao.csv, rao.svg, rao.png) in {:.1} s",
+        out.display(),
+        clock.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+fn write_plot(sweep: &RaoSweep, out: &std::path::Path) -> Result<()> {
+    let data = reference_data()?;
+    let mut heights: Vec<f64> = sweep.rows.iter().map(|r| r.h_over_b).collect();
+    heights.sort_by(f64::total_cmp);
+    heights.dedup_by(|a, b| (*a - *b).abs() <= 1e-12);
+    let curves: Vec<Curve> = heights
+        .iter()
+        .map(|&h| Curve {
+            label: format!("present, H/B {h:.3}"),
+            rows: sweep
+                .rows
+                .iter()
+                .filter(|r| (r.h_over_b - h).abs() <= 1e-12)
+                .collect(),
+        })
+        .collect();
+    let model = data_model_for(&sweep.case);
+    let (fridsma, zarnick) = match model {
+        Some(m) if heights.iter().any(|h| (h - 0.111).abs() <= H_OVER_B_MATCH) => {
+            (data.fridsma(m, 0.111), data.zarnick(m, 0.111))
+        }
+        _ => (Vec::new(), Vec::new()),
+    };
+    let title = format!(
+        "{}: β {:.0}°, V/√L {:.2}{}",
+        sweep.label,
+        sweep.case.hull.deadrise_rad.to_degrees(),
+        sweep.case.v_over_sqrt_l(),
+        model.map_or(String::new(), |m| format!(
+            ", data: Fridsma model {m} (H/B 0.111)"
+        ))
+    );
+    rao_panel(&title, &curves, &fridsma, &zarnick).write_svg_and_png(&out.join("rao"))?;
+    Ok(())
+}
+
+fn print_table(sweep: &RaoSweep) {
+    if let Err(e) = &sweep.calm {
+        println!("calm condition failed: {e}");
+    }
+    println!(
+        "{:>7} {:>6} {:>8} {:>7} {:>7} {:>8} {:>8} {:>7} {:>7} {:>6}  stop",
+        "λ/L", "H/B", "ω_e", "heave", "pitch", "φ_z°", "φ_θ°", "CG g", "bow g", "cycles"
+    );
+    for r in &sweep.rows {
+        println!(
+            "{:>7.3} {:>6.3} {:>8.3} {:>7.3} {:>7.3} {:>8.1} {:>8.1} {:>7.3} {:>7.3} {:>6}  {}{}",
+            r.lambda_over_l,
+            r.h_over_b,
+            r.encounter_frequency_rad_s,
+            r.heave_rao,
+            r.pitch_rao,
+            r.heave_phase_deg,
+            r.pitch_phase_deg,
+            r.cg_accel_g,
+            r.bow_accel_g,
+            r.cycles,
+            r.stop,
+            if r.error.is_empty() {
+                String::new()
+            } else {
+                format!(": {}", r.error)
+            }
+        );
+    }
+}

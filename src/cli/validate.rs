@@ -1,0 +1,112 @@
+//! `planing validate`: the project's main job, the validation report (seed Figs 13–19).
+
+use anyhow::Result;
+use clap::Args;
+use planing::io::output::{create_dir, write_csv, write_json, write_text};
+use planing::validate::report::{calm_panel, html, wave_panel};
+use planing::validate::{ACCURATE, QUICK, ValidateError, Validation, validate};
+use std::path::{Path, PathBuf};
+
+#[derive(Args, Debug)]
+pub struct ValidateArgs {
+    /// Output directory (created).
+    #[arg(long, value_name = "DIR", default_value = "out/validate")]
+    pub out: PathBuf,
+    /// Reduced numerics (Δt 0.004 s, 40 stations, fewer points): a fast smoke run, not for
+    /// conclusions. The default is the seed's accurate numerics (Δt 0.001 s, 100 stations).
+    #[arg(long)]
+    pub quick: bool,
+    /// Reuse the finished runs recorded in the journals in <out>.
+    #[arg(long)]
+    pub resume: bool,
+}
+
+pub fn run(args: &ValidateArgs) -> Result<()> {
+    let numerics = if args.quick { &QUICK } else { &ACCURATE };
+    create_dir(&args.out)?;
+    let v = match validate(numerics, Some(&args.out), args.resume) {
+        Err(ValidateError::Case(e)) => return Err(e.into()),
+        other => other?,
+    };
+    let mut command = String::from("planing validate");
+    if args.quick {
+        command.push_str(" --quick");
+    }
+    if args.resume {
+        command.push_str(" --resume");
+    }
+    command.push_str(&format!(" --out {}", args.out.display()));
+    write_text(&args.out.join("report.html"), &html(&v, &command)?)?;
+    write_tables(&v, &args.out)?;
+    write_figures(&v, &args.out)?;
+    print_summary(&v, &args.out);
+    Ok(())
+}
+
+fn write_tables(v: &Validation, out: &Path) -> Result<()> {
+    for w in &v.waves {
+        write_csv(
+            &out.join(format!("waves-{}.csv", w.sweep.label)),
+            &w.sweep.rows,
+        )?;
+    }
+    let calm: Vec<_> = v.calm.iter().flat_map(|c| c.rows.iter()).collect();
+    write_csv(&out.join("calm.csv"), &calm)?;
+    write_json(
+        &out.join("errors.json"),
+        &serde_json::json!({
+            "numerics": v.numerics.name,
+            "wall_time_s": v.wall_time_s,
+            "wave_errors": v.wave_errors,
+            "calm_comparisons": v.calm_comparisons,
+        }),
+    )?;
+    Ok(())
+}
+
+/// The report's figures also as files (figures/waves-<study>.svg/.png, figures/calm-<n>.svg/.png).
+fn write_figures(v: &Validation, out: &Path) -> Result<()> {
+    let dir = out.join("figures");
+    create_dir(&dir)?;
+    for w in &v.waves {
+        wave_panel(w, v).write_svg_and_png(&dir.join(format!("waves-{}", w.sweep.label)))?;
+    }
+    for (i, c) in v.calm.iter().filter(|c| c.rows.len() > 1).enumerate() {
+        calm_panel(c, v).write_svg_and_png(&dir.join(format!("calm-{}", i + 1)))?;
+    }
+    Ok(())
+}
+
+fn print_summary(v: &Validation, out: &Path) {
+    println!(
+        "{} numerics: {} Δt {} s, {} stations; {} wave runs, {} calm speeds",
+        v.numerics.name,
+        v.numerics.integrator,
+        v.numerics.dt_s,
+        v.numerics.sections,
+        v.wave_runs,
+        v.calm_runs
+    );
+    println!(
+        "{:<16} {:<2} {:<14} {:<15} {:>6} {:>7} {:>7} {:>6}",
+        "computed", "m", "quantity", "against", "points", "MAE", "largest", "at λ/L"
+    );
+    for e in &v.wave_errors {
+        println!(
+            "{:<16} {:<2} {:<14} {:<15} {:>6} {:>7.3} {:>7.3} {:>6.1}",
+            e.study,
+            e.model,
+            e.quantity,
+            e.reference,
+            e.points,
+            e.mean_abs_error,
+            e.max_abs_error,
+            e.max_at_lambda_over_l
+        );
+    }
+    println!(
+        "wall time {:.1} s (waves {:.1} s, calm {:.1} s) on {} threads",
+        v.wall_time_s, v.waves_wall_s, v.calm_wall_s, v.threads
+    );
+    println!("wrote {}", out.join("report.html").display());
+}

@@ -1,0 +1,306 @@
+//! Reference data from outside the project (`data/`), embedded at compile time so that reports
+//! are self-contained: Fridsma's (1969) measured regular-wave responses and calm running
+//! condition of models A and B, and Zarnick's (1978) computed responses, each with the `#`
+//! provenance header of its file kept verbatim.
+//!
+//! Normalisation is the files' (and the seed's): heave double amplitude / H, pitch double
+//! amplitude / (2πH/λ), accelerations in g (Fridsma's: peak upward, averaged over cycles).
+
+use crate::io::case::Case;
+use serde::Serialize;
+
+/// One embedded file: its name in `data/`, its full text.
+struct Embedded {
+    name: &'static str,
+    text: &'static str,
+}
+
+const FRIDSMA_WAVES: Embedded = Embedded {
+    name: "fridsma1969_regular_waves_A_B_Hb0.111.csv",
+    text: include_str!("../data/fridsma1969_regular_waves_A_B_Hb0.111.csv"),
+};
+const ZARNICK_WAVES: Embedded = Embedded {
+    name: "zarnick1978_computed_A_B_Hb0.111.csv",
+    text: include_str!("../data/zarnick1978_computed_A_B_Hb0.111.csv"),
+};
+const FRIDSMA_CALM: Embedded = Embedded {
+    name: "fridsma1969_calm_water_A_B.csv",
+    text: include_str!("../data/fridsma1969_calm_water_A_B.csv"),
+};
+const PARTICULARS: Embedded = Embedded {
+    name: "fridsma1969_model_particulars.csv",
+    text: include_str!("../data/fridsma1969_model_particulars.csv"),
+};
+const README: Embedded = Embedded {
+    name: "README.md",
+    text: include_str!("../data/README.md"),
+};
+
+/// Why the embedded data could not be read (a build with a damaged `data/` directory).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReferenceError {
+    #[error("reference file data/{file}, data row {row}: {message}")]
+    Parse {
+        file: &'static str,
+        row: usize,
+        message: String,
+    },
+}
+
+/// Where a set of numbers came from: the file and its provenance header, verbatim.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Provenance {
+    pub file: &'static str,
+    /// The file's `#` header lines without the leading `# `.
+    pub header: String,
+}
+
+/// A regular-wave response point: Fridsma's measurement or Zarnick's computation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WavePoint {
+    /// Fridsma/Zarnick configuration letter ("A", "B").
+    pub model: String,
+    pub v_over_sqrt_l: f64,
+    pub h_over_b: f64,
+    pub lambda_over_l: f64,
+    pub heave_rao: f64,
+    pub pitch_rao: f64,
+    /// Measured peak upward accelerations (g); none for Zarnick.
+    pub cg_accel_g: Option<f64>,
+    pub bow_accel_g: Option<f64>,
+}
+
+/// Fridsma's calm running condition at one speed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CalmPoint {
+    pub model: String,
+    pub v_over_sqrt_l: f64,
+    pub deadrise_deg: f64,
+    pub trim_deg: f64,
+    pub cg_rise_over_beam: f64,
+    pub resistance_over_weight: f64,
+}
+
+/// All reference data used by `rao` and `validate`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReferenceData {
+    pub fridsma_waves: Vec<WavePoint>,
+    pub zarnick_waves: Vec<WavePoint>,
+    pub fridsma_calm: Vec<CalmPoint>,
+    /// Provenance of every file above, the particulars file and the data README.
+    pub sources: Vec<Provenance>,
+}
+
+impl ReferenceData {
+    /// Fridsma's measured points of `model` at wave height `h_over_b` (±[`H_OVER_B_MATCH`]).
+    pub fn fridsma(&self, model: &str, h_over_b: f64) -> Vec<&WavePoint> {
+        select(&self.fridsma_waves, model, h_over_b)
+    }
+
+    /// Zarnick's computed points of `model` at wave height `h_over_b`.
+    pub fn zarnick(&self, model: &str, h_over_b: f64) -> Vec<&WavePoint> {
+        select(&self.zarnick_waves, model, h_over_b)
+    }
+}
+
+fn select<'a>(points: &'a [WavePoint], model: &str, h_over_b: f64) -> Vec<&'a WavePoint> {
+    points
+        .iter()
+        .filter(|p| p.model == model && (p.h_over_b - h_over_b).abs() <= H_OVER_B_MATCH)
+        .collect()
+}
+
+/// Wave heights within this of a data set's H/B count as that data set's (the data give 0.111;
+/// the seed's figures label it 0.1).
+pub const H_OVER_B_MATCH: f64 = 0.005;
+
+/// The embedded reference data, parsed.
+///
+/// Errors: [`ReferenceError::Parse`] if an embedded file is malformed (never for this build's
+/// files, which the tests parse).
+pub fn reference_data() -> Result<ReferenceData, ReferenceError> {
+    let waves = |e: &Embedded, with_accel: bool| -> Result<Vec<WavePoint>, ReferenceError> {
+        rows(e)?
+            .into_iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let num = |c: &str| field(e, i, &r, c);
+                Ok(WavePoint {
+                    model: text(e, i, &r, "model")?,
+                    v_over_sqrt_l: num("V_over_sqrtL_kn_ft")?,
+                    h_over_b: num("H_over_b")?,
+                    lambda_over_l: num("lambda_over_L")?,
+                    heave_rao: num("heave_h_over_H")?,
+                    pitch_rao: num("pitch_ratio")?,
+                    cg_accel_g: with_accel.then(|| num("cg_accel_g")).transpose()?,
+                    bow_accel_g: with_accel.then(|| num("bow_accel_g")).transpose()?,
+                })
+            })
+            .collect()
+    };
+    let calm = rows(&FRIDSMA_CALM)?
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let e = &FRIDSMA_CALM;
+            Ok(CalmPoint {
+                model: text(e, i, &r, "model")?,
+                v_over_sqrt_l: field(e, i, &r, "V_over_sqrtL_kn_ft")?,
+                deadrise_deg: field(e, i, &r, "beta_deg")?,
+                trim_deg: field(e, i, &r, "trim_deg")?,
+                cg_rise_over_beam: field(e, i, &r, "cg_rise_over_b")?,
+                resistance_over_weight: field(e, i, &r, "R_over_Delta")?,
+            })
+        })
+        .collect::<Result<Vec<_>, ReferenceError>>()?;
+    Ok(ReferenceData {
+        fridsma_waves: waves(&FRIDSMA_WAVES, true)?,
+        zarnick_waves: waves(&ZARNICK_WAVES, false)?,
+        fridsma_calm: calm,
+        sources: [&FRIDSMA_WAVES, &ZARNICK_WAVES, &FRIDSMA_CALM, &PARTICULARS]
+            .iter()
+            .map(|e| Provenance {
+                file: e.name,
+                header: header(e.text),
+            })
+            .chain(std::iter::once(Provenance {
+                file: README.name,
+                header: README.text.to_owned(),
+            }))
+            .collect(),
+    })
+}
+
+/// The `#` lines at the top of a file, without the marker.
+fn header(text: &str) -> String {
+    text.lines()
+        .take_while(|l| l.starts_with('#'))
+        .map(|l| l.trim_start_matches('#').strip_prefix(' ').unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// One data row: (column name, value) pairs.
+type Row = Vec<(String, String)>;
+
+fn rows(e: &Embedded) -> Result<Vec<Row>, ReferenceError> {
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_reader(e.text.as_bytes());
+    let names: Vec<String> = reader
+        .headers()
+        .map_err(|err| parse_err(e, 0, err.to_string()))?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    reader
+        .records()
+        .enumerate()
+        .map(|(i, rec)| {
+            let rec = rec.map_err(|err| parse_err(e, i + 1, err.to_string()))?;
+            Ok(names
+                .iter()
+                .cloned()
+                .zip(rec.iter().map(str::to_owned))
+                .collect())
+        })
+        .collect()
+}
+
+fn parse_err(e: &Embedded, row: usize, message: String) -> ReferenceError {
+    ReferenceError::Parse {
+        file: e.name,
+        row,
+        message,
+    }
+}
+
+fn text(e: &Embedded, i: usize, r: &Row, column: &str) -> Result<String, ReferenceError> {
+    r.iter()
+        .find(|(n, _)| n == column)
+        .map(|(_, v)| v.clone())
+        .ok_or_else(|| parse_err(e, i + 1, format!("no column {column}")))
+}
+
+fn field(e: &Embedded, i: usize, r: &Row, column: &str) -> Result<f64, ReferenceError> {
+    let v = text(e, i, r, column)?;
+    v.trim()
+        .parse::<f64>()
+        .map_err(|_| parse_err(e, i + 1, format!("{column} = {v:?} is not a number")))
+}
+
+/// Tolerances within which a case counts as one of Fridsma's models A/B: the data are for
+/// β = 20°, L/B = 5, C_Δ = 0.608 at V/√L 4 (A) and 6 (B).
+const DEADRISE_MATCH_DEG: f64 = 0.5;
+const LENGTH_BEAM_MATCH: f64 = 0.1;
+const LOAD_MATCH: f64 = 0.02;
+const SPEED_MATCH: f64 = 0.1;
+
+/// The letter of Fridsma's model whose data this case can be compared with ("A" or "B"), by
+/// deadrise, length/beam, load coefficient and speed; `None` if neither matches.
+pub fn data_model_for(case: &Case) -> Option<&'static str> {
+    let h = &case.hull;
+    let hull_matches = (h.deadrise_rad.to_degrees() - 20.0).abs() <= DEADRISE_MATCH_DEG
+        && (h.length_m / h.beam_m - 5.0).abs() <= LENGTH_BEAM_MATCH
+        && (h.load_coefficient(case.water.density_kg_m3) - 0.608).abs() <= LOAD_MATCH;
+    if !hull_matches {
+        return None;
+    }
+    let v = case.v_over_sqrt_l();
+    if (v - 4.0).abs() <= SPEED_MATCH {
+        Some("A")
+    } else if (v - 6.0).abs() <= SPEED_MATCH {
+        Some("B")
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::presets;
+
+    #[test]
+    fn embedded_files_parse_with_their_row_counts_and_provenance() {
+        let d = reference_data().unwrap();
+        // data/: Fridsma 5 rows for A and 6 for B; Zarnick the same λ/L; calm one row each.
+        assert_eq!(d.fridsma("A", 0.111).len(), 5);
+        assert_eq!(d.fridsma("B", 0.111).len(), 6);
+        assert_eq!(d.zarnick("A", 0.111).len(), 5);
+        assert_eq!(d.zarnick("B", 0.111).len(), 6);
+        assert!(d.fridsma("A", 0.222).is_empty());
+        assert_eq!(d.fridsma_calm.len(), 2);
+        // Spot values copied from the files' rows (A λ/L 6; B λ/L 4; B calm).
+        let a6 = d
+            .fridsma("A", 0.111)
+            .into_iter()
+            .find(|p| p.lambda_over_l == 6.0);
+        assert_eq!(a6.map(|p| (p.heave_rao, p.pitch_rao)), Some((1.04, 1.13)));
+        let b4 = d
+            .zarnick("B", 0.111)
+            .into_iter()
+            .find(|p| p.lambda_over_l == 4.0);
+        assert_eq!(b4.map(|p| (p.heave_rao, p.cg_accel_g)), Some((1.78, None)));
+        assert_eq!(d.fridsma_calm[1].resistance_over_weight, 0.206);
+        assert_eq!(d.sources.len(), 5);
+        assert!(
+            d.sources[0]
+                .header
+                .contains("SOURCE: GitHub Ryu0523/rowbot_sim")
+        );
+        assert!(!d.sources[0].header.contains("model,"));
+    }
+
+    #[test]
+    fn presets_a_and_b_match_their_data_and_j_m_do_not() {
+        let model = |name: &str| {
+            let case = presets::preset(name).unwrap().resolve().unwrap();
+            data_model_for(&case)
+        };
+        assert_eq!(model("fridsma-a"), Some("A"));
+        assert_eq!(model("fridsma-b"), Some("B"));
+        assert_eq!(model("fridsma-j"), None);
+        assert_eq!(model("fridsma-m"), None);
+    }
+}

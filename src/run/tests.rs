@@ -1,0 +1,301 @@
+//! Run-level response statistics on synthetic signals with known answers: the same path a wave
+//! run takes (normalisation, per-cycle tracking, steady stop, statistics, phases), fed signals
+//! whose crests, troughs, peaks and phases are known in closed form.
+
+use super::*;
+use std::f64::consts::{PI, TAU};
+
+/// Samples per encounter period of the synthetic signals.
+const SAMPLES_PER_PERIOD: usize = 200;
+
+/// Peak-value error bound of the three-point parabola refinement (analysis::peaks) for a
+/// signal whose third derivative is bounded by `d3`, on a uniform step `h`.
+fn parabola_bound(d3: f64, h: f64) -> f64 {
+    d3 * h.powi(3) / (9.0 * 3f64.sqrt())
+}
+
+/// Uniform samples of the five signals over `cycles` periods (plus the closing sample).
+fn signals(period: f64, cycles: usize, f: impl Fn(f64) -> (f64, f64, f64, f64, f64)) -> Signals {
+    let h = period / SAMPLES_PER_PERIOD as f64;
+    let mut s = Signals::default();
+    for k in 0..=cycles * SAMPLES_PER_PERIOD {
+        let t = k as f64 * h;
+        let (z, p, c, b, w) = f(t);
+        s.t_s.push(t);
+        s.heave_up_m.push(z);
+        s.pitch_rad.push(p);
+        s.cg_accel_g.push(c);
+        s.bow_accel_g.push(b);
+        s.wave_at_cg_m.push(w);
+    }
+    s
+}
+
+const NORM: Normalisation = Normalisation {
+    height_m: 0.025,
+    slope_rad: 0.04,
+    calm_trim_rad: 0.07,
+};
+
+#[test]
+fn pure_sine_gives_exact_raos_statistics_phases_and_an_immediate_steady_window() {
+    // heave = a_z sin(ωt + φ_z), pitch = θ0 + a_p sin(ωt + φ_p), wave at G = (H/2) cos ωt,
+    // CG = a_c sin ωt, bow = a_b sin ωt. Then heave RAO = 2a_z/H, pitch RAO = 2a_p/(kH), mean
+    // levels 0 (pitch about θ0), maxima mean and RMS a/norm, std 0, every acceleration
+    // statistic its amplitude; sin(ωt + φ) = cos(ωt + φ − π/2) leads the crest by φ − 90°.
+    // Every cycle is identical, so changes are zero and cycles 0…K are the steady window.
+    let period = 0.8;
+    let omega = TAU / period;
+    let h = period / SAMPLES_PER_PERIOD as f64;
+    let (a_z, a_p, a_c, a_b) = (0.02, 0.03, 0.4, 1.3);
+    let (phi_z, phi_p) = (0.3, 2.0);
+    let s = signals(period, 20, |t| {
+        (
+            a_z * (omega * t + phi_z).sin(),
+            NORM.calm_trim_rad + a_p * (omega * t + phi_p).sin(),
+            a_c * (omega * t).sin(),
+            a_b * (omega * t).sin(),
+            0.5 * NORM.height_m * (omega * t).cos(),
+        )
+    });
+    let r = analyse(&s, 0.0, period, NORM, Some(SteadyCriterion::default())).unwrap();
+    // Peak errors: the parabola bound of each normalised signal (max|x'''| = a ω³).
+    let tol = |a: f64| parabola_bound(a * omega.powi(3), h);
+    let (tz, tp) = (tol(a_z / NORM.height_m), tol(a_p / NORM.slope_rad));
+    assert!((r.heave_rao - 2.0 * a_z / NORM.height_m).abs() <= 2.0 * tz);
+    assert!((r.pitch_rao - 2.0 * a_p / NORM.slope_rad).abs() <= 2.0 * tp);
+    for (m, a, t) in [
+        (&r.heave, a_z / NORM.height_m, tz),
+        (&r.pitch, a_p / NORM.slope_rad, tp),
+    ] {
+        assert!(m.mean_level.abs() <= t, "{m:?}");
+        assert!((m.maxima.mean - a).abs() <= 2.0 * t);
+        assert!((m.minima.mean + a).abs() <= 2.0 * t);
+        assert!((m.maxima.rms - a).abs() <= 2.0 * t);
+        assert!(m.maxima.std_dev <= t && m.minima.std_dev <= t);
+        assert!(m.maxima.variance <= t * t);
+    }
+    for (acc, a) in [(&r.cg_accel, a_c), (&r.bow_accel, a_b)] {
+        for v in [
+            acc.mean_g,
+            acc.highest_g,
+            acc.highest_third_g,
+            acc.highest_tenth_g,
+        ] {
+            assert!((v - a).abs() <= tol(a), "{acc:?}");
+        }
+    }
+    assert_eq!(
+        (r.cg_accel_g, r.bow_accel_g),
+        (r.cg_accel.mean_g, r.bow_accel.mean_g)
+    );
+    // Uniform samples over whole cycles: the trapezoid projection is exact to round-off.
+    const PHASE_TOL_DEG: f64 = 1e-9;
+    let expected = |phi: f64| crate::analysis::wrap_phase(phi - 0.5 * PI).to_degrees();
+    assert!((r.heave_phase_deg - expected(phi_z)).abs() < PHASE_TOL_DEG);
+    assert!((r.pitch_phase_deg - expected(phi_p)).abs() < PHASE_TOL_DEG);
+    assert_eq!(r.steady.stop, StopReason::Steady);
+    assert!(r.steady.converged);
+    assert_eq!((r.steady.first_cycle, r.steady.last_cycle), (0, 5));
+    assert_eq!(r.cycles, 6);
+    // It stopped at the sample that closed cycle 5, i.e. at t = 6T.
+    assert!((r.steady.stop_time_s - 6.0 * period).abs() < 0.5 * h);
+    assert!((r.window_end_s - r.window_start_s - 6.0 * period).abs() < 1e-12);
+    assert!((r.encounter_frequency_rad_s - omega).abs() < 1e-12);
+}
+
+#[test]
+fn sine_with_noise_stays_within_the_noise_bounds() {
+    // Heave = a sin ωt + ε n(t), n = 0.6 sin(5√2 ωt + 0.3) + 0.4 sin(3√3 ωt + 1.1), |n| ≤ 1,
+    // and likewise for the CG acceleration. Every cycle maximum lies within spread = ε + δ of
+    // a (δ: sampling offset a(1 − cos(ωh/2)) plus the parabola bound), so with detection off
+    // (statistics over the second half of 30 cycles) DA/H is within 2·spread/H of 2a/H, the
+    // peak mean within spread of a, and the maxima std at most spread. The noise's first
+    // harmonic over the window is at most Σ 2ε c_i (1/|w_i − ω| + 1/(w_i + ω))/L in each
+    // coefficient, which turns the phase by at most √2 times that over a.
+    let period = 0.9;
+    let omega = TAU / period;
+    let h = period / SAMPLES_PER_PERIOD as f64;
+    let (a, eps) = (0.01, 0.0004);
+    let comps = [
+        (0.6, 5.0 * 2f64.sqrt() * omega, 0.3),
+        (0.4, 3.0 * 3f64.sqrt() * omega, 1.1),
+    ];
+    let noise = |t: f64| {
+        comps
+            .iter()
+            .map(|&(c, w, p)| c * (w * t + p).sin())
+            .sum::<f64>()
+    };
+    let d3 = a * omega.powi(3) + eps * comps.iter().map(|&(c, w, _)| c * w.powi(3)).sum::<f64>();
+    let spread = eps + a * (1.0 - (0.5 * omega * h).cos()) + parabola_bound(d3, h);
+    let s = signals(period, 30, |t| {
+        let x = a * (omega * t).sin() + eps * noise(t);
+        (
+            x,
+            NORM.calm_trim_rad + x,
+            x / a,
+            x / a,
+            0.5 * NORM.height_m * (omega * t).cos(),
+        )
+    });
+    let r = analyse(&s, 0.0, period, NORM, None).unwrap();
+    assert_eq!(r.steady.stop, StopReason::Disabled);
+    assert!(!r.steady.converged);
+    assert_eq!(
+        (r.steady.first_cycle, r.steady.last_cycle, r.cycles),
+        (15, 29, 15)
+    );
+    let hz = NORM.height_m;
+    assert!(
+        (r.heave_rao - 2.0 * a / hz).abs() <= 2.0 * spread / hz,
+        "{}",
+        r.heave_rao
+    );
+    assert!(r.heave.maxima.std_dev <= spread / hz);
+    assert!(r.heave.maxima.std_dev > 0.0, "the noise is visible");
+    assert!((r.cg_accel.mean_g - 1.0).abs() <= spread / a);
+    assert!(r.cg_accel.highest_g <= 1.0 + spread / a);
+    let window_s = r.cycles as f64 * period;
+    let coeff = comps
+        .iter()
+        .map(|&(c, w, _)| 2.0 * eps * c * (1.0 / (w - omega).abs() + 1.0 / (w + omega)))
+        .sum::<f64>()
+        / window_s;
+    let phase_tol_deg = (2f64.sqrt() * coeff / a).to_degrees();
+    assert!(
+        (r.heave_phase_deg + 90.0).abs() <= phase_tol_deg,
+        "{}",
+        r.heave_phase_deg
+    );
+}
+
+#[test]
+fn unequal_maxima_give_their_mean_spread_and_highest_fractions() {
+    // Cycle i of heave is A_i sin ωt with A_i = A₁ (even i) or A₂ (odd i), continuous since the
+    // sine vanishes at cycle boundaries; the CG peak of cycle i is p_i = 0.1 (i mod 10 + 1).
+    // Detection off over 20 cycles analyses cycles 10…19: heave maxima (A₁+A₂)/2H about a zero
+    // mean level with population std |A₁−A₂|/2H; CG peaks 0.1…1.0: mean 0.55, highest 1,
+    // highest 1/3 (3 peaks) 0.9, highest 1/10 (1 peak) 1.
+    let period = 1.0;
+    let omega = TAU / period;
+    let h = period / SAMPLES_PER_PERIOD as f64;
+    let (a1, a2) = (0.03, 0.02);
+    let cycle = |t: f64| ((t / period).floor() as usize).min(19);
+    let s = signals(period, 20, |t| {
+        let i = cycle(t);
+        let sine = (omega * t).sin();
+        let amp = if i % 2 == 0 { a1 } else { a2 };
+        let p = 0.1 * ((i % 10) as f64 + 1.0);
+        (
+            amp * sine,
+            NORM.calm_trim_rad + amp * sine,
+            p * sine,
+            p * sine,
+            0.5 * NORM.height_m * (omega * t).cos(),
+        )
+    });
+    let r = analyse(&s, 0.0, period, NORM, None).unwrap();
+    assert_eq!((r.steady.first_cycle, r.steady.last_cycle), (10, 19));
+    let hz = NORM.height_m;
+    let tol = parabola_bound(a1 / hz * omega.powi(3), h);
+    assert!(r.heave.mean_level.abs() <= tol);
+    assert!((r.heave.maxima.mean - 0.5 * (a1 + a2) / hz).abs() <= 2.0 * tol);
+    assert!((r.heave.maxima.std_dev - 0.5 * (a1 - a2) / hz).abs() <= 2.0 * tol);
+    assert!((r.heave.minima.std_dev - 0.5 * (a1 - a2) / hz).abs() <= 2.0 * tol);
+    assert!((r.heave_rao - (a1 + a2) / hz).abs() <= 2.0 * tol);
+    let ptol = parabola_bound(omega.powi(3), h);
+    let c = &r.cg_accel;
+    assert_eq!(c.count, 10);
+    assert!((c.mean_g - 0.55).abs() <= ptol);
+    assert!((c.highest_g - 1.0).abs() <= ptol);
+    assert!((c.highest_third_g - 0.9).abs() <= ptol);
+    assert!((c.highest_tenth_g - 1.0).abs() <= ptol);
+}
+
+#[test]
+fn decaying_response_becomes_steady_at_the_closed_form_cycle() {
+    // Every signal is (1 + e^(−t/τ)) sin ωt (heave × H, pitch × kH about θ0), so the heave and
+    // pitch double amplitudes follow DA_i = 2 + G_i and the CG/bow peaks M_i = 1 + F_i with
+    // G_i = (1 + √q) e^(−(i+¼)T/τ), F_i = e^(−(i+¼)T/τ), q = e^(−T/τ) (to first order). The
+    // change r_i first drops below tol at i* = the larger of the least i with
+    // (i − ¾)T/τ > ln((1+√q)(1−q−tol)/(2 tol)) (DA) and with (i − ¾)T/τ > ln((1−q−tol)/tol)
+    // (peaks); the window starts at i* − 1 and holds K + 1 cycles, and the run stops at the
+    // sample closing its last cycle.
+    // Why ±1 cycle: the closed form neglects the envelope's shift of the crest (relative
+    // O((ωτ)⁻² e^(−t/τ))) and the parabola error; either can move a crossing near an integer.
+    const CYCLE_TOLERANCE: usize = 1;
+    let (period, tau) = (0.5, 1.5);
+    let omega = TAU / period;
+    let criterion = SteadyCriterion::default();
+    let tol = criterion.rel_tol;
+    let q = (-period / tau).exp();
+    let least_i = |rhs: f64| ((tau / period) * rhs + 0.75).floor() as usize + 1;
+    let i_da = least_i(((1.0 + q.sqrt()) * (1.0 - q - tol) / (2.0 * tol)).ln());
+    let i_peak = least_i(((1.0 - q - tol) / tol).ln());
+    let expected_start = i_da.max(i_peak) - 1;
+    let s = signals(period, 60, |t| {
+        let x = (1.0 + (-t / tau).exp()) * (omega * t).sin();
+        (
+            NORM.height_m * x,
+            NORM.calm_trim_rad + NORM.slope_rad * x,
+            x,
+            x,
+            0.5 * NORM.height_m * (omega * t).cos(),
+        )
+    });
+    let r = analyse(&s, 0.0, period, NORM, Some(criterion)).unwrap();
+    assert_eq!(r.steady.stop, StopReason::Steady);
+    assert!(
+        r.steady.first_cycle.abs_diff(expected_start) <= CYCLE_TOLERANCE,
+        "{:?} vs closed-form start {expected_start}",
+        r.steady
+    );
+    assert_eq!(r.steady.last_cycle - r.steady.first_cycle, 5);
+    assert_eq!(r.steady.cycles_run, r.steady.last_cycle + 1);
+    let h = period / SAMPLES_PER_PERIOD as f64;
+    let closing = (r.steady.last_cycle + 1) as f64 * period;
+    assert!((r.steady.stop_time_s - closing).abs() < 0.5 * h);
+    assert!(r.steady.last_relative_change.unwrap() < tol);
+    // The same decay with a window too short for K agreeing changes ends at the maximum
+    // duration and is analysed over the second half of its cycles.
+    let mut short = s.clone();
+    let keep = (expected_start + 1) * SAMPLES_PER_PERIOD;
+    for v in [
+        &mut short.t_s,
+        &mut short.heave_up_m,
+        &mut short.pitch_rad,
+        &mut short.cg_accel_g,
+        &mut short.bow_accel_g,
+        &mut short.wave_at_cg_m,
+    ] {
+        v.truncate(keep + 1);
+    }
+    let r = analyse(&short, 0.0, period, NORM, Some(criterion)).unwrap();
+    assert_eq!(r.steady.stop, StopReason::MaxDuration);
+    assert!(!r.steady.converged);
+    assert_eq!(r.steady.cycles_run, expected_start + 1);
+}
+
+#[test]
+fn too_few_cycles_and_malformed_signals_are_errors() {
+    let period = 1.0;
+    let s = signals(period, 2, |t| (t.sin(), t.sin(), 0.0, 0.0, 0.0));
+    assert!(matches!(
+        analyse(&s, 0.0, period, NORM, None),
+        Err(ResponseError::TooFewCycles { cycles: 2, .. })
+    ));
+    let mut bad = signals(period, 5, |t| (t.sin(), t.sin(), 0.0, 0.0, 0.0));
+    bad.bow_accel_g.pop();
+    assert!(matches!(
+        analyse(&bad, 0.0, period, NORM, None),
+        Err(ResponseError::Analysis(
+            AnalysisError::LengthMismatch { .. }
+        ))
+    ));
+    let zero_height = Normalisation {
+        height_m: 0.0,
+        ..NORM
+    };
+    assert!(analyse(&s, 0.0, period, zero_height, None).is_err());
+}

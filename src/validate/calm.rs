@@ -1,0 +1,167 @@
+//! The calm-water part of the validation (seed Figs 13–15): the model's steady running attitude
+//! and resistance at a few speeds, with Savitsky's (1964) prediction for the same hull.
+//!
+//! SEAM: this is a small stand-in built directly on [`calm_condition`] and [`savitsky`]. The
+//! calm speed-sweep library function (issue 3, `planing calm`) is meant to replace
+//! [`calm_sweep`]'s body; the report only needs [`CalmRow`]s.
+
+use crate::io::case::{CaseError, CaseFile, SpeedSpec};
+use crate::run::calm_condition;
+use crate::savitsky::{SavitskyInput, savitsky};
+use crate::sweep::{self, Outcome, SweepError};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The model and Savitsky at one calm-water speed. Rise is of G above the hull floating at rest
+/// (the model's hydrostatic rest attitude is the datum for both).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CalmRow {
+    /// The study (hull) this row belongs to.
+    pub study: String,
+    pub v_over_sqrt_l: f64,
+    pub speed_m_s: f64,
+    pub trim_deg: f64,
+    pub cg_rise_over_beam: f64,
+    pub resistance_over_weight: f64,
+    /// The calm march settles (false: porpoising, with its pitch double amplitude).
+    pub stable: bool,
+    pub porpoising_pitch_double_amplitude_deg: f64,
+    pub savitsky_trim_deg: f64,
+    pub savitsky_cg_rise_over_beam: f64,
+    pub savitsky_resistance_over_weight: f64,
+    /// Savitsky's range flags (empty: inside his stated range).
+    pub savitsky_notes: String,
+    /// Why the model or Savitsky failed here (empty: neither did).
+    pub error: String,
+}
+
+/// One speed: resolve, solve the model's calm condition and Savitsky's, never failing the sweep.
+fn calm_row(label: &str, file: &CaseFile, v_over_sqrt_l: f64) -> Result<CalmRow, String> {
+    let mut f = file.clone();
+    f.wave = None;
+    f.speed = SpeedSpec {
+        v_over_sqrt_l: Some(v_over_sqrt_l),
+        ..SpeedSpec::default()
+    };
+    let case = f.resolve().map_err(|e| e.to_string())?;
+    let (_, eq, _) = calm_condition(&case).map_err(|e| e.to_string())?;
+    let h = &case.hull;
+    let w = &case.water;
+    let input = SavitskyInput {
+        beam_m: h.beam_m,
+        deadrise_rad: h.deadrise_rad,
+        lcg_from_transom_m: h.lcg_from_transom_m,
+        vcg_m: h.vcg_m,
+        weight_n: h.mass_kg * w.gravity_m_s2,
+        speed_m_s: case.speed_m_s,
+        density_kg_m3: w.density_kg_m3,
+        kinematic_viscosity_m2_s: w.kinematic_viscosity_m2_s,
+        gravity_m_s2: w.gravity_m_s2,
+        roughness_allowance: case.model.roughness_allowance,
+    };
+    let nan = f64::NAN;
+    let mut row = CalmRow {
+        study: label.to_owned(),
+        v_over_sqrt_l,
+        speed_m_s: case.speed_m_s,
+        trim_deg: eq.trim_deg,
+        cg_rise_over_beam: eq.cg_rise_over_beam,
+        resistance_over_weight: eq.resistance_over_weight,
+        stable: eq.stable,
+        porpoising_pitch_double_amplitude_deg: if eq.stable {
+            0.0
+        } else {
+            eq.pitch_double_amplitude_deg
+        },
+        savitsky_trim_deg: nan,
+        savitsky_cg_rise_over_beam: nan,
+        savitsky_resistance_over_weight: nan,
+        savitsky_notes: String::new(),
+        error: String::new(),
+    };
+    match savitsky(&input) {
+        Ok(s) => {
+            row.savitsky_trim_deg = s.trim_rad.to_degrees();
+            row.savitsky_cg_rise_over_beam = (eq.rest_heave_m - s.cg_depth_m) / h.beam_m;
+            row.savitsky_resistance_over_weight = s.resistance_over_weight;
+            row.savitsky_notes = s.range_notes.join("; ");
+        }
+        Err(e) => row.error = format!("Savitsky: {e}"),
+    }
+    Ok(row)
+}
+
+/// A hull to run in calm water over speeds.
+#[derive(Clone, Debug)]
+pub struct CalmStudy {
+    pub label: String,
+    pub file: CaseFile,
+    pub v_over_sqrt_l: Vec<f64>,
+}
+
+/// The calm-water rows of every study at each of its V/√L, in one parallel journalled sweep
+/// (key: label, speed and case file). A speed whose model solution fails gives a row of NaN
+/// with the error.
+///
+/// Errors: [`SweepError`] if the journal cannot be used.
+pub fn calm_sweep(
+    studies: &[CalmStudy],
+    journal: Option<&Path>,
+    resume: bool,
+) -> Result<Vec<Vec<CalmRow>>, SweepError> {
+    let jobs: Vec<(usize, f64)> = studies
+        .iter()
+        .enumerate()
+        .flat_map(|(i, s)| s.v_over_sqrt_l.iter().map(move |&v| (i, v)))
+        .collect();
+    let keys: Vec<String> = studies
+        .iter()
+        .map(|s| {
+            format!(
+                "{} {}",
+                s.label,
+                serde_json::to_string(&s.file).unwrap_or_default()
+            )
+        })
+        .collect();
+    let outcomes = sweep::run(
+        &jobs,
+        |&(i, v)| format!("calm V/√L {v} {}", keys[i]),
+        journal,
+        resume,
+        "calm",
+        |&(i, v)| calm_row(&studies[i].label, &studies[i].file, v),
+    )?;
+    let mut rows: Vec<Vec<CalmRow>> = vec![Vec::new(); studies.len()];
+    for (&(i, v), o) in jobs.iter().zip(outcomes) {
+        rows[i].push(match o {
+            Outcome::Done(r) => r,
+            Outcome::Failed(error) => failed_row(&studies[i].label, v, error),
+        });
+    }
+    Ok(rows)
+}
+
+fn failed_row(label: &str, v_over_sqrt_l: f64, error: String) -> CalmRow {
+    let nan = f64::NAN;
+    CalmRow {
+        study: label.to_owned(),
+        v_over_sqrt_l,
+        speed_m_s: nan,
+        trim_deg: nan,
+        cg_rise_over_beam: nan,
+        resistance_over_weight: nan,
+        stable: false,
+        porpoising_pitch_double_amplitude_deg: nan,
+        savitsky_trim_deg: nan,
+        savitsky_cg_rise_over_beam: nan,
+        savitsky_resistance_over_weight: nan,
+        savitsky_notes: String::new(),
+        error,
+    }
+}
+
+/// Check a calm study's case before anything runs (so bad input is a [`CaseError`]).
+pub fn check(file: &CaseFile) -> Result<(), CaseError> {
+    file.resolve().map(|_| ())
+}

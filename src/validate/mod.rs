@@ -1,0 +1,358 @@
+//! The validation (issue 4, item 4; seed Figs 13–19): the Fridsma (1969) models A, B, J and M
+//! in calm water over speed (with Savitsky 1964) and in regular head waves over λ/L (with
+//! Fridsma's measurements and Zarnick's 1978 computation where the data exist), the error of
+//! each quantity against each reference, and everything a report needs to say how it was made.
+//!
+//! Models are the seed's Table 1 presets. The data README asks that a comparison with Fridsma's
+//! measurements also be run with Fridsma's own particulars (LCG, gyradius, VCG, length and beam
+//! as the other sources give them), so models A and B are run a second time that way
+//! ([`fridsma_particulars`]) and both are reported, each labelled.
+
+pub mod calm;
+pub mod errors;
+pub mod report;
+
+use crate::integrate::Scheme;
+use crate::io::case::{CaseError, CaseFile, HullSpec, SpeedSpec};
+use crate::io::presets;
+use crate::model::ModelOptions;
+use crate::rao::{RaoError, RaoStudy, RaoSweep, run_studies};
+use crate::reference::{ReferenceData, ReferenceError, data_model_for, reference_data};
+use crate::sweep::SweepError;
+use calm::{CalmRow, CalmStudy, calm_sweep};
+use errors::{CalmComparison, ErrorStat, calm_comparisons, wave_errors};
+use std::path::Path;
+use std::time::Instant;
+
+/// Numerics and grids of a validation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ValidationNumerics {
+    pub name: &'static str,
+    pub integrator: Scheme,
+    pub dt_s: f64,
+    pub sections: usize,
+    /// Wavelengths of the model curves (every λ/L of the data is included).
+    pub lambda_over_l: &'static [f64],
+    /// Calm-water speeds V/√L.
+    pub v_over_sqrt_l: &'static [f64],
+}
+
+/// The seed's accurate numerics (its RK methods converge for Δt < 0.002 s; at least 100
+/// sections): RK4, Δt = 0.001 s, 100 stations.
+pub const ACCURATE: ValidationNumerics = ValidationNumerics {
+    name: "accurate",
+    integrator: Scheme::Rk4,
+    dt_s: 0.001,
+    sections: 100,
+    lambda_over_l: &[1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 7.0],
+    v_over_sqrt_l: &[4.0, 4.5, 5.0, 5.5, 6.0],
+};
+
+/// Reduced numerics for a fast smoke run (`--quick`): not for conclusions.
+pub const QUICK: ValidationNumerics = ValidationNumerics {
+    name: "quick",
+    integrator: Scheme::Rk4,
+    dt_s: 0.004,
+    sections: 40,
+    lambda_over_l: &[1.0, 2.0, 4.0, 6.0],
+    v_over_sqrt_l: &[4.0, 6.0],
+};
+
+/// Wavelengths of Fridsma's and Zarnick's data (models A and B), always run.
+pub const DATA_LAMBDA_OVER_L: [f64; 6] = [1.0, 1.5, 2.0, 3.0, 4.0, 6.0];
+
+/// Wave height of every wave run: Fridsma's H/B = 0.111 (the seed's Figs 16–19).
+pub const H_OVER_B: f64 = 0.111;
+
+/// Which particulars a study uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Particulars {
+    /// The seed's Table 1 (the presets).
+    SeedTable1,
+    /// Fridsma's own, as transcribed by source S1 of data/fridsma1969_model_particulars.csv.
+    Fridsma,
+}
+
+impl Particulars {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Particulars::SeedTable1 => "seed Table 1 (presets)",
+            Particulars::Fridsma => "Fridsma's own (source S1 of the particulars file)",
+        }
+    }
+}
+
+/// One regular-wave study and what it is compared with.
+#[derive(Clone, Debug)]
+pub struct WaveStudy {
+    pub sweep: RaoSweep,
+    /// Fridsma's model letter whose data apply, if any.
+    pub data_model: Option<&'static str>,
+    pub particulars: Particulars,
+}
+
+/// One calm-water study and its rows.
+#[derive(Clone, Debug)]
+pub struct CalmResult {
+    pub study: CalmStudy,
+    pub rows: Vec<CalmRow>,
+    /// Fridsma's model letters whose calm data apply to this hull.
+    pub data_models: Vec<&'static str>,
+    pub particulars: Particulars,
+}
+
+/// Everything the report shows.
+#[derive(Clone, Debug)]
+pub struct Validation {
+    pub numerics: ValidationNumerics,
+    pub model: ModelOptions,
+    pub steady_cycles: usize,
+    pub steady_tolerance: f64,
+    pub ramp_periods: f64,
+    pub calm: Vec<CalmResult>,
+    pub waves: Vec<WaveStudy>,
+    pub wave_errors: Vec<ErrorStat>,
+    pub calm_comparisons: Vec<CalmComparison>,
+    pub data: ReferenceData,
+    pub calm_wall_s: f64,
+    pub waves_wall_s: f64,
+    pub wall_time_s: f64,
+    /// Worker threads of the sweeps.
+    pub threads: usize,
+    /// Number of time-marched wave runs and calm speeds.
+    pub wave_runs: usize,
+    pub calm_runs: usize,
+}
+
+/// Why the validation could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum ValidateError {
+    #[error(transparent)]
+    Case(#[from] CaseError),
+    #[error(transparent)]
+    Rao(#[from] RaoError),
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+    #[error(transparent)]
+    Reference(#[from] ReferenceError),
+}
+
+/// Model A or B with Fridsma's own particulars as source S1 transcribes them (data/
+/// fridsma1969_model_particulars.csv): b = 9 in = 0.2286 m, L = 5b = 1.143 m, β = 20°,
+/// C_Δ = ∇/b³ = 0.608 (fresh water), VCG = 0.294 b; A: LCG 0.59 L aft of the stem (0.41 L from
+/// the transom), gyradius 0.251 L, V/√L 4; B: LCG 0.62 L aft of the stem, gyradius 0.255 L,
+/// V/√L 6. `None` for other letters.
+pub fn fridsma_particulars(model: &str) -> Option<CaseFile> {
+    let (lcg_aft_of_stem, gyradius, v) = match model {
+        "A" => (0.59, 0.251, 4.0),
+        "B" => (0.62, 0.255, 6.0),
+        _ => return None,
+    };
+    let beam_m = 0.2286;
+    let length_m = 5.0 * beam_m;
+    let mut f = presets::preset(if model == "A" {
+        "fridsma-a"
+    } else {
+        "fridsma-b"
+    })
+    .ok()?;
+    f.name = Some(format!("fridsma-{}-own", model.to_lowercase()));
+    f.hull = HullSpec {
+        length_m,
+        beam_m,
+        deadrise_deg: 20.0,
+        lcg_from_transom_m: (1.0 - lcg_aft_of_stem) * length_m,
+        vcg_m: 0.294 * beam_m,
+        mass_kg: None,
+        displacement_m3: Some(0.608 * beam_m.powi(3)),
+        gyradius_m: gyradius * length_m,
+    };
+    f.speed = SpeedSpec {
+        v_over_sqrt_l: Some(v),
+        ..SpeedSpec::default()
+    };
+    Some(f)
+}
+
+/// A calm-water study before it runs.
+struct CalmSpec {
+    file: CaseFile,
+    label: String,
+    data_models: Vec<&'static str>,
+    speeds: Vec<f64>,
+    particulars: Particulars,
+}
+
+/// A preset (or other case file) with the validation's numerics.
+fn with_numerics(mut f: CaseFile, n: &ValidationNumerics) -> CaseFile {
+    f.numerics.integrator = n.integrator;
+    f.numerics.dt_s = n.dt_s;
+    f.numerics.sections = n.sections;
+    f
+}
+
+/// Sorted union of the model grid and the data's wavelengths.
+fn wave_grid(n: &ValidationNumerics) -> Vec<f64> {
+    let mut v: Vec<f64> = n
+        .lambda_over_l
+        .iter()
+        .chain(&DATA_LAMBDA_OVER_L)
+        .copied()
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v
+}
+
+/// Run the whole validation. With `journal_dir`, the calm and wave sweeps journal their runs
+/// there (`calm.journal.jsonl`, `waves.journal.jsonl`) and `resume` reuses finished runs.
+///
+/// Errors: [`ValidateError`] when the studies cannot be set up or a journal cannot be used;
+/// single runs that fail are reported in the results, not here.
+pub fn validate(
+    n: &ValidationNumerics,
+    journal_dir: Option<&Path>,
+    resume: bool,
+) -> Result<Validation, ValidateError> {
+    let clock = Instant::now();
+    let data = reference_data()?;
+    let preset = |name: &str| presets::preset(name).map(|f| with_numerics(f, n));
+    let own = |m: &str| fridsma_particulars(m).map(|f| with_numerics(f, n));
+
+    // Calm water (seed Figs 13–15): A and B share the Table 1 hull, so one β = 20° sweep serves
+    // both; Fridsma's own particulars only at their test speeds.
+    let speeds = n.v_over_sqrt_l.to_vec();
+    let table_1 = Particulars::SeedTable1;
+    let mut calm_specs: Vec<CalmSpec> = vec![
+        CalmSpec {
+            file: preset("fridsma-a")?,
+            label: "β = 20° (models A, B)".into(),
+            data_models: vec!["A", "B"],
+            speeds: speeds.clone(),
+            particulars: table_1,
+        },
+        CalmSpec {
+            file: preset("fridsma-j")?,
+            label: "β = 10° (model J)".into(),
+            data_models: vec![],
+            speeds: speeds.clone(),
+            particulars: table_1,
+        },
+        CalmSpec {
+            file: preset("fridsma-m")?,
+            label: "β = 30° (model M)".into(),
+            data_models: vec![],
+            speeds,
+            particulars: table_1,
+        },
+    ];
+    for (m, v) in [("A", 4.0), ("B", 6.0)] {
+        if let Some(file) = own(m) {
+            calm_specs.push(CalmSpec {
+                file,
+                label: format!("model {m}, Fridsma's particulars"),
+                data_models: vec![m],
+                speeds: vec![v],
+                particulars: Particulars::Fridsma,
+            });
+        }
+    }
+    for s in &calm_specs {
+        calm::check(&s.file)?;
+    }
+    let studies: Vec<CalmStudy> = calm_specs
+        .iter()
+        .map(|s| CalmStudy {
+            label: s.label.clone(),
+            file: s.file.clone(),
+            v_over_sqrt_l: s.speeds.clone(),
+        })
+        .collect();
+    let calm_clock = Instant::now();
+    let calm_rows = calm_sweep(
+        &studies,
+        journal_dir.map(|d| d.join("calm.journal.jsonl")).as_deref(),
+        resume,
+    )?;
+    let calm_wall_s = calm_clock.elapsed().as_secs_f64();
+    let calm: Vec<CalmResult> = studies
+        .into_iter()
+        .zip(calm_rows)
+        .zip(&calm_specs)
+        .map(|((study, rows), spec)| CalmResult {
+            study,
+            rows,
+            data_models: spec.data_models.clone(),
+            particulars: spec.particulars,
+        })
+        .collect();
+
+    // Regular waves (seed Figs 16–19), all studies in one parallel sweep.
+    let grid = wave_grid(n);
+    let mut wave_specs: Vec<(String, CaseFile, Vec<f64>, Particulars)> = ["a", "b", "j", "m"]
+        .iter()
+        .map(|m| {
+            Ok((
+                format!("fridsma-{m}"),
+                preset(&format!("fridsma-{m}"))?,
+                grid.clone(),
+                Particulars::SeedTable1,
+            ))
+        })
+        .collect::<Result<_, CaseError>>()?;
+    for m in ["A", "B"] {
+        if let Some(f) = own(m) {
+            let label = f.name.clone().unwrap_or_default();
+            wave_specs.push((label, f, DATA_LAMBDA_OVER_L.to_vec(), Particulars::Fridsma));
+        }
+    }
+    let rao_studies: Vec<RaoStudy> = wave_specs
+        .iter()
+        .map(|(label, f, l, _)| RaoStudy {
+            label: label.clone(),
+            file: f.clone(),
+            h_over_b: vec![H_OVER_B],
+            lambda_over_l: l.clone(),
+        })
+        .collect();
+    let waves_clock = Instant::now();
+    let sweeps = run_studies(
+        &rao_studies,
+        journal_dir
+            .map(|d| d.join("waves.journal.jsonl"))
+            .as_deref(),
+        resume,
+    )?;
+    let waves_wall_s = waves_clock.elapsed().as_secs_f64();
+    let waves: Vec<WaveStudy> = sweeps
+        .into_iter()
+        .zip(&wave_specs)
+        .map(|(sweep, (_, _, _, p))| WaveStudy {
+            data_model: data_model_for(&sweep.case),
+            sweep,
+            particulars: *p,
+        })
+        .collect();
+
+    let base = preset("fridsma-a")?.resolve()?;
+    let wave_errors = wave_errors(&waves, &data);
+    let calm_comparisons = calm_comparisons(&calm, &data);
+    Ok(Validation {
+        numerics: *n,
+        model: base.model,
+        steady_cycles: base.numerics.steady_cycles,
+        steady_tolerance: base.numerics.steady_tolerance,
+        ramp_periods: base.numerics.ramp_periods,
+        wave_runs: waves.iter().map(|w| w.sweep.rows.len()).sum(),
+        calm_runs: calm.iter().map(|c| c.rows.len()).sum(),
+        calm,
+        waves,
+        wave_errors,
+        calm_comparisons,
+        data,
+        calm_wall_s,
+        waves_wall_s,
+        wall_time_s: clock.elapsed().as_secs_f64(),
+        threads: rayon::current_num_threads(),
+    })
+}

@@ -1,0 +1,429 @@
+//! The validation report as one self-contained HTML page: inline SVG plots, tables of model
+//! against data, the error per quantity, the model options and numerics, the data's provenance
+//! and the wall time. No scripts, no external files.
+
+use super::errors::{FRIDSMA, ZARNICK};
+use super::{CalmResult, H_OVER_B, Validation, WaveStudy};
+use crate::io::plot::{Chart, Panel, PlotError};
+use crate::rao::plot::{Curve, rao_panel};
+use crate::reference::{CalmPoint, WavePoint};
+use std::fmt::Write;
+
+/// Escape text for HTML.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// A number to `digits` decimals, or an en dash for a missing one.
+fn num(v: f64, digits: usize) -> String {
+    if v.is_finite() {
+        format!("{v:.digits$}")
+    } else {
+        "–".to_owned()
+    }
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".to_owned(), |x| num(x, digits))
+}
+
+const STYLE: &str = "body{font-family:'DejaVu Sans',Verdana,sans-serif;max-width:1300px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}\
+table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em}\
+th,td{border:1px solid #bbb;padding:0.2em 0.5em;text-align:right}\
+th{background:#eee}td.l,th.l{text-align:left}\
+svg{max-width:100%;height:auto;display:block;margin:0.5em 0}\
+pre{background:#f6f6f6;padding:0.6em;overflow-x:auto;font-size:0.8em;white-space:pre-wrap}\
+.note{color:#555;font-size:0.9em}h2{border-bottom:2px solid #ccc;margin-top:2em}";
+
+/// The whole report. `command` is the command line that produced it.
+///
+/// Errors: [`PlotError`] if a plot cannot be rendered.
+pub fn html(v: &Validation, command: &str) -> Result<String, PlotError> {
+    let mut h = String::new();
+    let n = &v.numerics;
+    let _ = write!(
+        h,
+        "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <title>planing: validation report</title><style>{STYLE}</style></head><body>\
+         <h1>Validation of the planing model against Fridsma (1969), Zarnick (1978) and Savitsky (1964)</h1>\
+         <p>Fridsma's prismatic models A, B (β = 20°), J (β = 10°) and M (β = 30°) as the seed paper \
+         (Kanyoo, Taunton &amp; Blake) simulates them: calm water over speed (its Figs 13–15) and regular \
+         head waves of H/B = {H_OVER_B} over wavelength (its Figs 16–19).</p>\
+         <p><b>Produced by</b> <code>{}</code> (planing {}), numerics <b>{}</b>: {} with Δt = {} s and {} \
+         stations. <b>Wall time {:.1} s</b> on {} worker threads ({} wave runs in {:.1} s, {} calm speeds \
+         in {:.1} s).</p>",
+        escape(command),
+        env!("CARGO_PKG_VERSION"),
+        n.name,
+        n.integrator,
+        n.dt_s,
+        n.sections,
+        v.wall_time_s,
+        v.threads,
+        v.wave_runs,
+        v.waves_wall_s,
+        v.calm_runs,
+        v.calm_wall_s,
+    );
+    if n.name != "accurate" {
+        h.push_str("<p><b>Reduced numerics: a smoke run, not for conclusions.</b></p>");
+    }
+    h.push_str("<p>Contents: <a href=\"#errors\">errors per quantity</a> · <a href=\"#waves\">regular waves</a> · \
+                <a href=\"#calm\">calm water</a> · <a href=\"#setup\">model options and numerics</a> · \
+                <a href=\"#data\">data provenance</a></p>");
+    errors_section(&mut h, v);
+    h.push_str("<h2 id=\"waves\">Regular waves (seed Figs 16–19)</h2>\
+        <p class=\"note\">Heave RAO = heave double amplitude / H; pitch RAO = pitch double amplitude / (2πH/λ); \
+        accelerations: mean of the per-encounter-cycle upward peaks at G and at the bow gauge (0.1 L aft of the bow), \
+        in g. Phases: first harmonic relative to the wave elevation at G, positive = leads the crest. Each run starts \
+        from the calm running attitude, ramps the wave in, and stops when steady (or at its maximum duration; column \
+        <i>stop</i>); statistics over the steady window of <i>cycles</i> encounter cycles.</p>");
+    for w in &v.waves {
+        wave_section(&mut h, w, v)?;
+    }
+    h.push_str("<h2 id=\"calm\">Calm water (seed Figs 13–15)</h2>\
+        <p class=\"note\">Steady running attitude solved as a root of the force and moment balance, then judged by a \
+        20 s calm march from a 0.2° pitch disturbance (<i>stable</i>; otherwise porpoising, with its pitch double \
+        amplitude). CG rise: of G above the hull floating at rest (hydrostatic, zero speed), for the model and for \
+        Savitsky alike. Savitsky's notes flag conditions outside his stated range. The model omits wave-making \
+        resistance, so it is not meant for the displacement range.</p>");
+    calm_comparison_table(&mut h, v);
+    for c in v.calm.iter().filter(|c| c.rows.len() > 1) {
+        calm_section(&mut h, c, v)?;
+    }
+    setup_section(&mut h, v);
+    data_section(&mut h, v);
+    h.push_str("</body></html>\n");
+    Ok(h)
+}
+
+fn errors_section(h: &mut String, v: &Validation) {
+    h.push_str("<h2 id=\"errors\">Errors per quantity (H/B 0.111, over the λ/L of the data)</h2>\
+        <p class=\"note\">Error = computed − reference. MAE: mean absolute error; largest: the largest absolute \
+        error and the λ/L where it occurs; relative: mean |error|/|reference|. The last rows put Zarnick's own \
+        computation against Fridsma's measurement for scale. The data are third-party transcriptions of medium to \
+        low trust (see <a href=\"#data\">provenance</a>); the accelerations are digitised to 0.05 g.</p>\
+        <table><tr><th class=\"l\">computed</th><th class=\"l\">model</th><th class=\"l\">quantity</th>\
+        <th class=\"l\">against</th><th>points</th><th>MAE</th><th>largest</th><th>at λ/L</th><th>relative</th></tr>");
+    for e in &v.wave_errors {
+        let _ = write!(
+            h,
+            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.0} %</td></tr>",
+            escape(&e.study),
+            e.model,
+            e.quantity,
+            e.reference,
+            e.points,
+            num(e.mean_abs_error, 3),
+            num(e.max_abs_error, 3),
+            num(e.max_at_lambda_over_l, 1),
+            e.mean_rel_error_pct
+        );
+    }
+    h.push_str("</table>");
+}
+
+fn svg(panel: &Panel) -> Result<String, PlotError> {
+    panel.to_svg_string()
+}
+
+/// The seed's Figs 16–19 panel of one wave study, with its data where there are any.
+pub fn wave_panel(w: &WaveStudy, v: &Validation) -> Panel {
+    let s = &w.sweep;
+    let c = &s.case;
+    let (fridsma, zarnick): (Vec<&WavePoint>, Vec<&WavePoint>) = match w.data_model {
+        Some(m) => (v.data.fridsma(m, H_OVER_B), v.data.zarnick(m, H_OVER_B)),
+        None => (Vec::new(), Vec::new()),
+    };
+    let title = format!(
+        "{}: β {:.0}°, V/√L {:.1}, H/B {H_OVER_B}",
+        s.label,
+        c.hull.deadrise_rad.to_degrees(),
+        c.v_over_sqrt_l()
+    );
+    let curve = Curve {
+        label: "present".to_owned(),
+        rows: s.rows.iter().collect(),
+    };
+    rao_panel(&title, &[curve], &fridsma, &zarnick)
+}
+
+fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), PlotError> {
+    let s = &w.sweep;
+    let c = &s.case;
+    let (fridsma, zarnick): (Vec<&WavePoint>, Vec<&WavePoint>) = match w.data_model {
+        Some(m) => (v.data.fridsma(m, H_OVER_B), v.data.zarnick(m, H_OVER_B)),
+        None => (Vec::new(), Vec::new()),
+    };
+    let _ = write!(
+        h,
+        "<h3>{}: β = {:.0}°, V/√L = {:.1} (U = {:.2} m/s), LCG {:.3} m from the transom, gyradius {:.4} m, \
+         VCG {:.4} m, L {:.3} m, B {:.4} m — particulars: {}</h3>",
+        escape(&s.label),
+        c.hull.deadrise_rad.to_degrees(),
+        c.v_over_sqrt_l(),
+        c.speed_m_s,
+        c.hull.lcg_from_transom_m,
+        c.hull.gyradius_m,
+        c.hull.vcg_m,
+        c.hull.length_m,
+        c.hull.beam_m,
+        w.particulars.describe()
+    );
+    match (&s.calm, w.data_model) {
+        (Err(e), _) => {
+            let _ = write!(h, "<p><b>Calm condition failed:</b> {}</p>", escape(e));
+        }
+        (Ok(eq), _) => {
+            let _ = write!(
+                h,
+                "<p class=\"note\">Calm running attitude the runs start from: trim {:.2}°, CG rise {:.3} B, R_T/Δ {:.3}, {}.</p>",
+                eq.trim_deg,
+                eq.cg_rise_over_beam,
+                eq.resistance_over_weight,
+                if eq.stable {
+                    "stable".to_owned()
+                } else {
+                    format!(
+                        "porpoising in calm water (pitch double amplitude {:.2}°)",
+                        eq.pitch_double_amplitude_deg
+                    )
+                }
+            );
+        }
+    }
+    if w.data_model.is_none() {
+        h.push_str("<p class=\"note\">No measured or computed data for this model were available (data/README.md: \
+                    models J and M regular-wave data not found); the seed's figure shows Fridsma's and Zarnick's \
+                    points, which could not be obtained, so only the present model is plotted.</p>");
+    }
+    h.push_str(&svg(&wave_panel(w, v))?);
+    let data_at = |points: &[&WavePoint], l: f64, f: fn(&WavePoint) -> Option<f64>| {
+        points
+            .iter()
+            .find(|p| (p.lambda_over_l - l).abs() < 1e-9)
+            .and_then(|p| f(p))
+    };
+    h.push_str("<table><tr><th>λ/L</th><th>ω_e (rad/s)</th><th>heave</th><th>Fridsma</th><th>Zarnick</th>\
+        <th>pitch</th><th>Fridsma</th><th>Zarnick</th><th>CG g</th><th>Fridsma</th><th>bow g</th><th>Fridsma</th>\
+        <th>CG highest / ⅓ / ⅒</th><th>bow highest / ⅓ / ⅒</th><th>φ heave°</th><th>φ pitch°</th><th>cycles</th>\
+        <th class=\"l\">stop</th></tr>");
+    for r in &s.rows {
+        let l = r.lambda_over_l;
+        let _ = write!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td><b>{}</b></td><td>{}</td><td>{}</td><td><b>{}</b></td><td>{}</td><td>{}</td>\
+             <td><b>{}</b></td><td>{}</td><td><b>{}</b></td><td>{}</td><td>{} / {} / {}</td><td>{} / {} / {}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td class=\"l\">{}</td></tr>",
+            num(l, 2),
+            num(r.encounter_frequency_rad_s, 2),
+            num(r.heave_rao, 3),
+            opt(data_at(&fridsma, l, |p| Some(p.heave_rao)), 2),
+            opt(data_at(&zarnick, l, |p| Some(p.heave_rao)), 2),
+            num(r.pitch_rao, 3),
+            opt(data_at(&fridsma, l, |p| Some(p.pitch_rao)), 2),
+            opt(data_at(&zarnick, l, |p| Some(p.pitch_rao)), 2),
+            num(r.cg_accel_g, 3),
+            opt(data_at(&fridsma, l, |p| p.cg_accel_g), 2),
+            num(r.bow_accel_g, 3),
+            opt(data_at(&fridsma, l, |p| p.bow_accel_g), 2),
+            num(r.cg_accel_highest_g, 2),
+            num(r.cg_accel_third_g, 2),
+            num(r.cg_accel_tenth_g, 2),
+            num(r.bow_accel_highest_g, 2),
+            num(r.bow_accel_third_g, 2),
+            num(r.bow_accel_tenth_g, 2),
+            num(r.heave_phase_deg, 1),
+            num(r.pitch_phase_deg, 1),
+            r.cycles,
+            if r.error.is_empty() {
+                escape(&r.stop)
+            } else {
+                format!("failed: {}", escape(&r.error))
+            }
+        );
+    }
+    h.push_str("</table>");
+    Ok(())
+}
+
+fn calm_comparison_table(h: &mut String, v: &Validation) {
+    h.push_str("<h3>Against Fridsma's calm running condition (one speed per model)</h3>\
+        <table><tr><th class=\"l\">study</th><th class=\"l\">model</th><th>V/√L</th><th class=\"l\">quantity</th>\
+        <th>Fridsma</th><th>present</th><th>present − Fridsma</th><th>Savitsky</th><th>Savitsky − Fridsma</th></tr>");
+    for c in &v.calm_comparisons {
+        let _ = write!(
+            h,
+            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td class=\"l\">{}</td><td>{}</td>\
+             <td><b>{}</b></td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            escape(&c.study),
+            c.model,
+            num(c.v_over_sqrt_l, 1),
+            c.quantity,
+            num(c.fridsma, 3),
+            num(c.present, 3),
+            num(c.present - c.fridsma, 3),
+            num(c.savitsky, 3),
+            num(c.savitsky - c.fridsma, 3)
+        );
+    }
+    h.push_str("</table><p class=\"note\">Fridsma's CG-rise datum and sign convention are not verified in the \
+                data's source (see its header).</p>");
+}
+
+fn calm_section(h: &mut String, c: &CalmResult, v: &Validation) -> Result<(), PlotError> {
+    let _ = write!(
+        h,
+        "<h3>{} — particulars: {}</h3>",
+        escape(&c.study.label),
+        c.particulars.describe()
+    );
+    h.push_str(&svg(&calm_panel(c, v))?);
+    calm_table(h, c);
+    Ok(())
+}
+
+/// The seed's Figs 13–15 panel of one calm study: CG rise/B, trim and R_T/Δ over V/√L.
+pub fn calm_panel(c: &CalmResult, v: &Validation) -> Panel {
+    let fridsma: Vec<_> = v
+        .data
+        .fridsma_calm
+        .iter()
+        .filter(|p| c.data_models.contains(&p.model.as_str()))
+        .collect();
+    type Pick = fn(&super::calm::CalmRow) -> f64;
+    type Quantity = (&'static str, Pick, Pick, fn(&CalmPoint) -> f64);
+    let quantities: [Quantity; 3] = [
+        (
+            "CG rise / B",
+            |r| r.cg_rise_over_beam,
+            |r| r.savitsky_cg_rise_over_beam,
+            |p| p.cg_rise_over_beam,
+        ),
+        (
+            "trim (deg)",
+            |r| r.trim_deg,
+            |r| r.savitsky_trim_deg,
+            |p| p.trim_deg,
+        ),
+        (
+            "R_T / Δ",
+            |r| r.resistance_over_weight,
+            |r| r.savitsky_resistance_over_weight,
+            |p| p.resistance_over_weight,
+        ),
+    ];
+    let charts = quantities
+        .iter()
+        .map(|&(name, present, sav, data)| {
+            let pts = |f: Pick| -> Vec<(f64, f64)> {
+                c.rows.iter().map(|r| (r.v_over_sqrt_l, f(r))).collect()
+            };
+            let mut chart = Chart::new(name, "V/√L", name)
+                .line_markers("present", pts(present))
+                .dashed("Savitsky (1964)", pts(sav));
+            if !fridsma.is_empty() {
+                chart = chart.markers(
+                    "Fridsma (1969)",
+                    fridsma
+                        .iter()
+                        .map(|p| (p.v_over_sqrt_l, data(p)))
+                        .collect::<Vec<_>>(),
+                );
+            }
+            chart
+        })
+        .collect();
+    Panel::new(charts, 3).with_title(format!("Calm water, {}", c.study.label))
+}
+
+fn calm_table(h: &mut String, c: &CalmResult) {
+    h.push_str("<table><tr><th>V/√L</th><th>U (m/s)</th><th>trim°</th><th>Savitsky</th><th>CG rise/B</th>\
+        <th>Savitsky</th><th>R_T/Δ</th><th>Savitsky</th><th class=\"l\">stable</th><th class=\"l\">Savitsky range notes</th></tr>");
+    for r in &c.rows {
+        let _ = write!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td><b>{}</b></td><td>{}</td><td><b>{}</b></td><td>{}</td><td><b>{}</b></td>\
+             <td>{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td></tr>",
+            num(r.v_over_sqrt_l, 2),
+            num(r.speed_m_s, 2),
+            num(r.trim_deg, 2),
+            num(r.savitsky_trim_deg, 2),
+            num(r.cg_rise_over_beam, 3),
+            num(r.savitsky_cg_rise_over_beam, 3),
+            num(r.resistance_over_weight, 3),
+            num(r.savitsky_resistance_over_weight, 3),
+            if !r.error.is_empty() && !r.trim_deg.is_finite() {
+                format!("failed: {}", escape(&r.error))
+            } else if r.stable {
+                "yes".to_owned()
+            } else {
+                format!(
+                    "porpoising, {:.2}° double amplitude",
+                    r.porpoising_pitch_double_amplitude_deg
+                )
+            },
+            escape(&if r.error.is_empty() {
+                r.savitsky_notes.clone()
+            } else {
+                r.error.clone()
+            })
+        );
+    }
+    h.push_str("</table>");
+}
+
+fn setup_section(h: &mut String, v: &Validation) {
+    let n = &v.numerics;
+    let model = serde_json::to_string_pretty(&v.model).unwrap_or_default();
+    let _ = write!(
+        h,
+        "<h2 id=\"setup\">Model options and numerics</h2>\
+         <table><tr><th class=\"l\">integrator</th><td class=\"l\">{}</td></tr>\
+         <tr><th class=\"l\">time step</th><td class=\"l\">{} s</td></tr>\
+         <tr><th class=\"l\">stations (uniform strips)</th><td class=\"l\">{}</td></tr>\
+         <tr><th class=\"l\">wave ramp</th><td class=\"l\">{} encounter periods</td></tr>\
+         <tr><th class=\"l\">steady-state stop</th><td class=\"l\">{} consecutive cycles with heave and pitch double \
+         amplitude and CG and bow upward peaks each changing by less than {} % from the cycle before; otherwise \
+         the maximum duration (ramp + {} encounter periods), statistics then over the second half of the cycles</td></tr>\
+         <tr><th class=\"l\">wave height</th><td class=\"l\">H/B = {H_OVER_B}</td></tr>\
+         <tr><th class=\"l\">wavelengths</th><td class=\"l\">λ/L = {:?} (Fridsma's-particulars runs: the data's λ/L only)</td></tr>\
+         <tr><th class=\"l\">calm speeds</th><td class=\"l\">V/√L = {:?}</td></tr></table>\
+         <p>Model options (MODEL.md's defaults; every run uses these):</p><pre>{}</pre>",
+        n.integrator,
+        n.dt_s,
+        n.sections,
+        v.ramp_periods,
+        v.steady_cycles,
+        100.0 * v.steady_tolerance,
+        crate::io::case::MAX_STEADY_PERIODS,
+        super::wave_grid(n),
+        n.v_over_sqrt_l,
+        escape(&model)
+    );
+}
+
+fn data_section(h: &mut String, v: &Validation) {
+    let _ = write!(
+        h,
+        "<h2 id=\"data\">Data provenance</h2><p>Every reference number is copied unchanged from the files below \
+         (embedded in the program at build time); their headers say where each came from and how much to trust \
+         it. {FRIDSMA}: measured; {ZARNICK}: computed by Zarnick's strip theory; Savitsky (1964): computed here \
+         from his empirical relations. Presets use the seed's Table 1 particulars, which conflict with Fridsma's \
+         own as other sources transcribe them (LCG, gyradius, VCG); models A and B are therefore also run with \
+         Fridsma's own particulars and both are shown, each labelled. The prismatic model has no curved bow \
+         (Fridsma's models have one beam of curved forefoot).</p>"
+    );
+    for s in &v.data.sources {
+        let _ = write!(
+            h,
+            "<h3>data/{}</h3><pre>{}</pre>",
+            escape(s.file),
+            escape(&s.header)
+        );
+    }
+}
