@@ -26,6 +26,9 @@ pub struct CalmRow {
     /// The calm march settles (false: porpoising, with its pitch double amplitude).
     pub stable: bool,
     pub porpoising_pitch_double_amplitude_deg: f64,
+    /// Mean trim where the calm march settles; differs from `trim_deg` by more than
+    /// [`SETTLE_MISMATCH_DEG`] when the root found is not where the hull runs.
+    pub settled_trim_deg: f64,
     pub savitsky_trim_deg: f64,
     pub savitsky_cg_rise_over_beam: f64,
     pub savitsky_resistance_over_weight: f64,
@@ -34,6 +37,11 @@ pub struct CalmRow {
     /// Why the model or Savitsky failed here (empty: neither did).
     pub error: String,
 }
+
+/// A calm march that settles farther than this from the solved attitude's trim (deg) is
+/// flagged: uniform strips alone move it by a few hundredths of a degree (MODEL.md, "Uniform
+/// strips and their artefact"), so a tenth means the root found is not where the hull runs.
+pub const SETTLE_MISMATCH_DEG: f64 = 0.1;
 
 /// One speed: resolve, solve the model's calm condition and Savitsky's, never failing the sweep.
 fn calm_row(label: &str, file: &CaseFile, v_over_sqrt_l: f64) -> Result<CalmRow, String> {
@@ -73,6 +81,7 @@ fn calm_row(label: &str, file: &CaseFile, v_over_sqrt_l: f64) -> Result<CalmRow,
         } else {
             eq.pitch_double_amplitude_deg
         },
+        settled_trim_deg: eq.settled_trim_deg,
         savitsky_trim_deg: nan,
         savitsky_cg_rise_over_beam: nan,
         savitsky_resistance_over_weight: nan,
@@ -153,6 +162,7 @@ fn failed_row(label: &str, v_over_sqrt_l: f64, error: String) -> CalmRow {
         resistance_over_weight: nan,
         stable: false,
         porpoising_pitch_double_amplitude_deg: nan,
+        settled_trim_deg: nan,
         savitsky_trim_deg: nan,
         savitsky_cg_rise_over_beam: nan,
         savitsky_resistance_over_weight: nan,

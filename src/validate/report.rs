@@ -2,6 +2,7 @@
 //! against data, the error per quantity, the model options and numerics, the data's provenance
 //! and the wall time. No scripts, no external files.
 
+use super::calm::SETTLE_MISMATCH_DEG;
 use super::errors::{FRIDSMA, ZARNICK};
 use super::{CalmResult, H_OVER_B, Validation, WaveStudy};
 use crate::io::plot::{Chart, Panel, PlotError};
@@ -91,7 +92,7 @@ pub fn html(v: &Validation, command: &str) -> Result<String, PlotError> {
         Savitsky alike. Savitsky's notes flag conditions outside his stated range. The model omits wave-making \
         resistance, so it is not meant for the displacement range.</p>");
     calm_comparison_table(&mut h, v);
-    for c in v.calm.iter().filter(|c| c.rows.len() > 1) {
+    for c in &v.calm {
         calm_section(&mut h, c, v)?;
     }
     setup_section(&mut h, v);
@@ -181,7 +182,7 @@ fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), Plo
         (Ok(eq), _) => {
             let _ = write!(
                 h,
-                "<p class=\"note\">Calm running attitude the runs start from: trim {:.2}°, CG rise {:.3} B, R_T/Δ {:.3}, {}.</p>",
+                "<p class=\"note\">Calm running attitude the runs start from: trim {:.2}°, CG rise {:.3} B, R_T/Δ {:.3}, {}.{}</p>",
                 eq.trim_deg,
                 eq.cg_rise_over_beam,
                 eq.resistance_over_weight,
@@ -192,6 +193,16 @@ fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), Plo
                         "porpoising in calm water (pitch double amplitude {:.2}°)",
                         eq.pitch_double_amplitude_deg
                     )
+                },
+                if eq.stable && (eq.settled_trim_deg - eq.trim_deg).abs() > SETTLE_MISMATCH_DEG {
+                    format!(
+                        " <b>Warning:</b> the calm march from this attitude settles at {:.2}° instead: the \
+                         root found is not where the hull runs, so each wave run starts away from its mean \
+                         attitude (the steady window comes after it has moved there).",
+                        eq.settled_trim_deg
+                    )
+                } else {
+                    String::new()
                 }
             );
         }
@@ -282,7 +293,10 @@ fn calm_section(h: &mut String, c: &CalmResult, v: &Validation) -> Result<(), Pl
         escape(&c.study.label),
         c.particulars.describe()
     );
-    h.push_str(&svg(&calm_panel(c, v))?);
+    // A single speed is a table row, not a curve.
+    if c.rows.len() > 1 {
+        h.push_str(&svg(&calm_panel(c, v))?);
+    }
     calm_table(h, c);
     Ok(())
 }
@@ -359,6 +373,11 @@ fn calm_table(h: &mut String, c: &CalmResult) {
             num(r.savitsky_resistance_over_weight, 3),
             if !r.error.is_empty() && !r.trim_deg.is_finite() {
                 format!("failed: {}", escape(&r.error))
+            } else if r.stable && (r.settled_trim_deg - r.trim_deg).abs() > SETTLE_MISMATCH_DEG {
+                format!(
+                    "yes, but the march settles at trim {:.2}°: the root found is not where it runs",
+                    r.settled_trim_deg
+                )
             } else if r.stable {
                 "yes".to_owned()
             } else {
