@@ -24,8 +24,11 @@ fn results_do_not_depend_on_the_output_interval() {
     assert_eq!(a.cg_accel_g, b.cg_accel_g);
     assert_eq!(a.bow_accel_g, b.bow_accel_g);
     assert_eq!(fine.equilibrium.trim_deg, coarse.equilibrium.trim_deg);
-    assert_eq!(fine.history.len(), 3001);
-    assert_eq!(coarse.history.len(), 121);
+    // Both runs stop at the same step (the steady-state test sees every step); the coarse
+    // history keeps every 25th row of the fine one.
+    assert_eq!(fine.march.steps, coarse.march.steps);
+    assert_eq!(fine.history.len() as u64, fine.march.steps + 1);
+    assert_eq!(coarse.history.len() as u64, fine.march.steps / 25 + 1);
     for row in &coarse.history {
         let twin = fine
             .history
