@@ -15,7 +15,8 @@ pub use response::{
 use crate::analysis::{AnalysisError, SteadyCriterion};
 use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::equilibrium::{
-    EquilibriumError, Stability, StabilitySettings, SteadyAttitude, calm_stability, steady_attitude,
+    EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
+    running_attitude, steady_attitude,
 };
 use crate::io::case::Case;
 use crate::model::ModelOptions;
@@ -62,14 +63,18 @@ pub struct EquilibriumReport {
     /// Hull at rest: depth of G (m) and trim (deg).
     pub rest_heave_m: f64,
     pub rest_trim_deg: f64,
-    /// Calm-march verdict: false means the calm run porpoises.
+    /// Calm-march verdict: true only when the calm run settles (`verdict` says why not).
     pub stable: bool,
+    pub verdict: Verdict,
     pub pitch_double_amplitude_deg: f64,
     pub heave_double_amplitude_m: f64,
     pub oscillation_period_s: Option<f64>,
     /// Where the calm march settles (mean of its final window).
     pub settled_trim_deg: f64,
     pub settled_heave_m: f64,
+    /// When the calm run left the first root of the moment balance for another, that root's
+    /// trim (deg); the reported attitude is the one it settled on.
+    pub first_root_trim_deg: Option<f64>,
 }
 
 /// One row of history.csv.
@@ -97,7 +102,7 @@ pub struct HistoryRow {
 pub struct RunResult {
     pub case: Case,
     pub equilibrium: EquilibriumReport,
-    pub stability: Stability,
+    pub stability: PorpoisingReport,
     pub history: Vec<HistoryRow>,
     pub signals: Signals,
     pub response: Option<Response>,
@@ -133,17 +138,16 @@ pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
 }
 
 /// The steady calm attitude of a case, its report against the hull at rest, and its stability.
-pub fn calm_condition(
-    case: &Case,
-) -> Result<(SteadyAttitude, EquilibriumReport, Stability), RunError> {
+pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
     let model = model_of(case);
     let rest = rest_attitude(case).map_err(RunError::Rest)?;
-    let eq = steady_attitude(&model)?;
-    let stab = calm_stability(
+    let ra = running_attitude(
         &model,
-        eq.attitude,
-        &StabilitySettings::new(case.numerics.integrator, case.numerics.dt_s),
+        case.numerics.integrator,
+        case.numerics.dt_s,
+        &PorpoisingSettings::default(),
     )?;
+    let (eq, stab) = (ra.steady, ra.porpoising);
     let weight = model.weight_n();
     let e = &eq.evaluation;
     let (st, ct) = eq.attitude.trim_rad.sin_cos();
@@ -161,12 +165,14 @@ pub fn calm_condition(
         wetted_keel_over_beam: e.integrals.wetted_keel_m / case.hull.beam_m,
         rest_heave_m: rest.attitude.heave_m,
         rest_trim_deg: rest.attitude.trim_rad.to_degrees(),
-        stable: stab.stable,
+        stable: stab.verdict == Verdict::Settles,
+        verdict: stab.verdict,
         pitch_double_amplitude_deg: stab.pitch_double_amplitude_rad.to_degrees(),
         heave_double_amplitude_m: stab.heave_double_amplitude_m,
         oscillation_period_s: stab.period_s,
-        settled_trim_deg: stab.settled.trim_rad.to_degrees(),
-        settled_heave_m: stab.settled.heave_m,
+        settled_trim_deg: stab.mean_pitch_rad.to_degrees(),
+        settled_heave_m: stab.mean_heave_m,
+        first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),
     };
     Ok((eq, report, stab))
 }
@@ -174,7 +180,7 @@ pub fn calm_condition(
 /// The calm running condition of a case: its attitude, its report and its stability. It depends
 /// on the hull, speed, water, model options and numerics but not on the wave, so a sweep over
 /// waves can compute it once (see [`run_case_with`]).
-pub type CalmCondition = (SteadyAttitude, EquilibriumReport, Stability);
+pub type CalmCondition = (SteadyAttitude, EquilibriumReport, PorpoisingReport);
 
 /// Run a case: calm condition, then the time march (calm or in waves) and its response.
 pub fn run_case(case: &Case) -> Result<RunResult, RunError> {

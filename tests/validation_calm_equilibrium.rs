@@ -7,7 +7,7 @@
 //! are small enough for 0.05°; at 100 the two answers differ by up to ~0.06° (measured), which
 //! is the seed's method's own resolution, not an error of either solver.
 
-use planing::equilibrium::{StabilitySettings, calm_stability, steady_attitude};
+use planing::equilibrium::{PorpoisingSettings, Verdict, calm_march, steady_attitude};
 use planing::integrate::Scheme;
 use planing::io::presets::preset;
 use planing::run::model_of;
@@ -23,24 +23,25 @@ fn preset_b_equilibrium_matches_a_long_calm_run() {
     let case = f.resolve().unwrap();
     let model = model_of(&case);
     let eq = steady_attitude(&model).unwrap();
-    let settings = StabilitySettings {
+    let settings = PorpoisingSettings {
         duration_s: 30.0,
-        ..StabilitySettings::new(Scheme::Rk4, 0.001)
+        transient_s: 15.0,
+        ..PorpoisingSettings::default()
     };
-    let stab = calm_stability(&model, eq.attitude, &settings).unwrap();
-    assert!(
-        stab.stable,
-        "model B settles in calm water: pitch double amplitude {}°",
-        stab.pitch_double_amplitude_rad.to_degrees()
+    let stab = calm_march(&model, eq.attitude, Scheme::Rk4, 0.001, &settings);
+    assert_eq!(
+        stab.verdict,
+        Verdict::Settles,
+        "model B settles in calm water: {stab:?}"
     );
-    let d_trim = (stab.settled.trim_rad - eq.attitude.trim_rad).to_degrees();
+    let d_trim = (stab.mean_pitch_rad - eq.attitude.trim_rad).to_degrees();
     assert!(
         d_trim.abs() < TRIM_TOL_DEG,
         "root find {:.4}° vs march {:.4}°",
         eq.attitude.trim_rad.to_degrees(),
-        stab.settled.trim_rad.to_degrees()
+        stab.mean_pitch_rad.to_degrees()
     );
-    assert!((stab.settled.heave_m - eq.attitude.heave_m).abs() < HEAVE_TOL_M);
+    assert!((stab.mean_heave_m - eq.attitude.heave_m).abs() < HEAVE_TOL_M);
     // Fridsma measured 4° for model B (data/fridsma1969_calm_water_A_B.csv, low trust): the
     // model is within half a degree.
     assert!((eq.attitude.trim_rad.to_degrees() - 4.0).abs() < 0.5);
@@ -51,7 +52,10 @@ fn small_deadrise_model_j_porpoises_in_calm_water() {
     // Deadrise 10° at V/√L 6: the seed reports porpoising at high speed for small deadrise.
     let case = preset("fridsma-j").unwrap().resolve().unwrap();
     let (_, report, stab) = planing::run::calm_condition(&case).unwrap();
-    assert!(!report.stable && !stab.stable);
-    assert!(stab.pitch_double_amplitude_rad > stab.threshold_rad);
+    assert!(
+        !report.stable && stab.verdict == Verdict::Porpoises,
+        "{stab:?}"
+    );
+    assert!(stab.pitch_double_amplitude_rad > 0.1f64.to_radians());
     assert!(stab.period_s.is_some_and(|p| p > 0.05 && p < 5.0));
 }

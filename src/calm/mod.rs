@@ -16,23 +16,20 @@
 //! | `plots.rs` | trim, CG rise/B and R_T/Δ against V/√L |
 //! | `summary.rs` | the sweep's summary (settings, lowest porpoising speed, wall time) |
 
-pub mod attitude;
 pub mod measured;
 pub mod plots;
-pub mod porpoising;
 pub mod speeds;
 pub mod summary;
 
-use crate::equilibrium::{Attitude, EquilibriumError, steady_attitude};
+pub use crate::equilibrium::porpoising::{
+    self, PorpoisingReport, PorpoisingSettings, PorpoisingSettingsError, Verdict,
+};
+use crate::equilibrium::{Attitude, EquilibriumError, running_attitude};
 use crate::io::case::Case;
 use crate::run::{model_of, rest_attitude};
 use crate::savitsky::{SavitskyInput, SavitskyResult, savitsky};
 use crate::sweep::{self, Outcome, SweepError};
 use crate::waves::Wave;
-use attitude::{SETTLED_SHIFT_TOL_RAD, attitude_near};
-use porpoising::{
-    PorpoisingReport, PorpoisingSettings, PorpoisingSettingsError, Verdict, calm_march,
-};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -208,24 +205,14 @@ fn model_part(
     settings: &PorpoisingSettings,
 ) -> Result<ModelPart, EquilibriumError> {
     let model = model_of(case);
-    let first = steady_attitude(&model)?;
-    let stability = calm_march(
+    // Report the equilibrium the calm run settles on (equilibrium::running_attitude).
+    let ra = running_attitude(
         &model,
-        first.attitude,
         case.numerics.integrator,
         case.numerics.dt_s,
         settings,
-    );
-    // Report the equilibrium the calm run settles on (attitude.rs).
-    let mut moved_from = None;
-    let mut eq = first;
-    if stability.verdict == Verdict::Settles
-        && (stability.mean_pitch_rad - first.attitude.trim_rad).abs() > SETTLED_SHIFT_TOL_RAD
-        && let Some(other) = attitude_near(&model, stability.mean_pitch_rad)
-    {
-        moved_from = Some(first.attitude.trim_rad);
-        eq = other;
-    }
+    )?;
+    let (eq, stability) = (ra.steady, ra.porpoising);
     let w = model.weight_n();
     let e = &eq.evaluation;
     let (st, ct) = eq.attitude.trim_rad.sin_cos();
@@ -239,7 +226,7 @@ fn model_part(
             e.friction_n * ct / w,
         ),
         wetted_keel_m: e.integrals.wetted_keel_m,
-        first_root: moved_from.map(|t| (t, first.evaluation.integrals.wetted_keel_m)),
+        first_root: ra.moved_from,
         stability,
     })
 }

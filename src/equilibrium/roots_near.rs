@@ -1,4 +1,4 @@
-//! Which steady attitude a calm sweep reports when the model has more than one.
+//! Which steady attitude is reported when the model has more than one.
 //!
 //! [`crate::equilibrium::steady_attitude`] returns the lowest-trim statically stable root of
 //! the moment balance. A hull with G far forward can have a second one at low speed: a
@@ -8,8 +8,8 @@
 //! equilibrium the calm run settles on: when the run settles more than [`SETTLED_SHIFT_TOL_RAD`]
 //! from the first root, the moment balance is re-solved near where it settled.
 
+use super::{Attitude, SteadyAttitude, balance_heave};
 use crate::dynamics::PlaningModel;
-use crate::equilibrium::{Attitude, SteadyAttitude, balance_heave};
 use crate::roots::{Bracket, find_root};
 use crate::waves::Wave;
 

@@ -11,8 +11,8 @@
 //! window above the threshold with too few cycles to judge (a slow drift) is **unsettled**; a
 //! march that blows up is **diverged** (unstable, counted as porpoising).
 
+use super::Attitude;
 use crate::dynamics::{HEAVE, PITCH, PlaningModel, State};
-use crate::equilibrium::Attitude;
 use crate::integrate::Scheme;
 use crate::simulate::{MarchError, march};
 use crate::waves::Wave;

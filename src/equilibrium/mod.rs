@@ -8,17 +8,23 @@
 //! pitch). Both roots are bracketed, so the small force jumps of uniform strips cannot derail
 //! them.
 //!
-//! Stability is judged by a calm time march from that attitude with a small pitch disturbance:
-//! a run whose pitch keeps oscillating by more than a threshold after the start transient is
-//! porpoising, and is reported with its limit cycle, never as a steady attitude.
+//! Stability is judged by a calm time march from that attitude with a small pitch disturbance
+//! ([`porpoising`]): a run whose pitch keeps oscillating by more than a threshold after the
+//! start transient is porpoising, and is reported with its limit cycle, never as a steady
+//! attitude. A hull can have more than one statically stable root; [`running_attitude`]
+//! reports the one the calm run settles on ([`roots_near`]).
 
-use crate::dynamics::{Evaluation, HEAVE, PITCH, PlaningModel, State};
+pub mod porpoising;
+pub mod roots_near;
+
+pub use porpoising::{PorpoisingReport, PorpoisingSettings, Verdict, calm_march};
+pub use roots_near::{SETTLED_SHIFT_TOL_RAD, attitude_near};
+
+use crate::dynamics::{Evaluation, PlaningModel};
 use crate::integrate::Scheme;
 use crate::roots::{Bracket, find_root};
-use crate::simulate::{MarchError, march};
 use crate::waves::Wave;
 use serde::Serialize;
-use std::ops::ControlFlow;
 
 /// Heave and trim of the hull.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -155,121 +161,42 @@ pub fn balance_heave(model: &PlaningModel, theta: f64) -> Result<f64, Equilibriu
     Ok(find_root(r, br, HEAVE_TOL_M, 200).expect("bracket straddles zero"))
 }
 
-/// Verdict of a calm time march from the steady attitude.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Stability {
-    /// True when the pitch oscillation in the final window stays below the threshold.
-    pub stable: bool,
-    /// Pitch double amplitude in the final window (rad): the limit cycle if porpoising.
-    pub pitch_double_amplitude_rad: f64,
-    /// Heave double amplitude in the final window (m).
-    pub heave_double_amplitude_m: f64,
-    /// Oscillation period in the final window (s), when at least two cycles were seen.
-    pub period_s: Option<f64>,
-    /// Mean attitude over the final window: where the calm run settles.
-    pub settled: Attitude,
-    /// Threshold on the pitch double amplitude (rad).
-    pub threshold_rad: f64,
-    /// Simulated duration (s).
-    pub duration_s: f64,
+/// The calm running condition: the steady attitude the calm run settles on, with the march's
+/// verdict. `moved_from` holds the first root's trim (rad) and wetted keel (m) when the run
+/// left it for another root.
+#[derive(Clone, Debug)]
+pub struct RunningAttitude {
+    pub steady: SteadyAttitude,
+    pub porpoising: PorpoisingReport,
+    pub moved_from: Option<(f64, f64)>,
 }
 
-/// Settings of the stability march.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct StabilitySettings {
-    pub scheme: Scheme,
-    pub dt_s: f64,
-    /// Simulated time (s); the final quarter is the judged window.
-    pub duration_s: f64,
-    /// Initial pitch disturbance (rad), to excite an instability the solved attitude hides.
-    pub disturbance_rad: f64,
-    /// Pitch double amplitude above which the run porpoises (rad); issue default 0.1°.
-    pub threshold_rad: f64,
-}
-
-impl StabilitySettings {
-    /// Defaults with the run's own scheme and step: 20 s, 0.2° disturbance, 0.1° threshold.
-    pub fn new(scheme: Scheme, dt_s: f64) -> Self {
-        Self {
-            scheme,
-            dt_s,
-            duration_s: 20.0,
-            disturbance_rad: 0.2f64.to_radians(),
-            threshold_rad: 0.1f64.to_radians(),
-        }
-    }
-}
-
-/// March `model` in calm water from `start` (disturbed in pitch) and judge whether it settles.
-pub fn calm_stability(
+/// Solve the steady attitude, march from it in calm water with `scheme` and `dt_s`, and when
+/// the run settles more than [`SETTLED_SHIFT_TOL_RAD`] away, re-solve near where it settled.
+pub fn running_attitude(
     model: &PlaningModel,
-    start: Attitude,
-    settings: &StabilitySettings,
-) -> Result<Stability, MarchError> {
-    let mut calm = model.with_wave(Wave::Calm);
-    let steps = (settings.duration_s / settings.dt_s).round() as u64;
-    let window_start = 0.75 * settings.duration_s;
-    let y0: State = [
-        start.heave_m,
-        start.trim_rad + settings.disturbance_rad,
-        0.0,
-        0.0,
-    ];
-    let mut t_w = Vec::with_capacity((steps / 4 + 2) as usize);
-    let mut z_w = Vec::with_capacity(t_w.capacity());
-    let mut p_w = Vec::with_capacity(t_w.capacity());
-    march(
-        &mut calm,
-        settings.scheme,
-        settings.dt_s,
-        0.0,
-        y0,
-        steps,
-        |s| {
-            if s.t_s >= window_start {
-                t_w.push(s.t_s);
-                z_w.push(s.state[HEAVE]);
-                p_w.push(s.state[PITCH]);
-            }
-            ControlFlow::Continue(())
-        },
-    )?;
-    let (p_min, p_max) = min_max(&p_w);
-    let (z_min, z_max) = min_max(&z_w);
-    let p_mean = mean(&p_w);
-    let pitch_da = p_max - p_min;
-    Ok(Stability {
-        stable: pitch_da <= settings.threshold_rad,
-        pitch_double_amplitude_rad: pitch_da,
-        heave_double_amplitude_m: z_max - z_min,
-        period_s: mean_crossing_period(&t_w, &p_w, p_mean),
-        settled: Attitude {
-            heave_m: mean(&z_w),
-            trim_rad: p_mean,
-        },
-        threshold_rad: settings.threshold_rad,
-        duration_s: settings.duration_s,
+    scheme: Scheme,
+    dt_s: f64,
+    settings: &PorpoisingSettings,
+) -> Result<RunningAttitude, EquilibriumError> {
+    let first = steady_attitude(model)?;
+    let porpoising = calm_march(model, first.attitude, scheme, dt_s, settings);
+    if porpoising.verdict == Verdict::Settles
+        && (porpoising.mean_pitch_rad - first.attitude.trim_rad).abs() > SETTLED_SHIFT_TOL_RAD
+        && let Some(other) = attitude_near(model, porpoising.mean_pitch_rad)
+    {
+        return Ok(RunningAttitude {
+            steady: other,
+            porpoising,
+            moved_from: Some((
+                first.attitude.trim_rad,
+                first.evaluation.integrals.wetted_keel_m,
+            )),
+        });
+    }
+    Ok(RunningAttitude {
+        steady: first,
+        porpoising,
+        moved_from: None,
     })
-}
-
-fn min_max(x: &[f64]) -> (f64, f64) {
-    x.iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-            (lo.min(v), hi.max(v))
-        })
-}
-
-fn mean(x: &[f64]) -> f64 {
-    x.iter().sum::<f64>() / x.len().max(1) as f64
-}
-
-/// Mean interval between upward crossings of `level`, if there are at least two.
-fn mean_crossing_period(t: &[f64], x: &[f64], level: f64) -> Option<f64> {
-    let ups: Vec<f64> = t
-        .windows(2)
-        .zip(x.windows(2))
-        .filter(|(_, xs)| xs[0] < level && xs[1] >= level)
-        .map(|(ts, xs)| ts[0] + (level - xs[0]) / (xs[1] - xs[0]) * (ts[1] - ts[0]))
-        .collect();
-    (ups.len() >= 3).then(|| (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64)
 }
