@@ -4,9 +4,10 @@
 //! - `wave_march`: the run proper, the 10 s time march from the calm running attitude with the
 //!   amplitude ramped in (5000 steps). The counter is station evaluations (evaluations
 //!   computed × stations), so the throughput column reads as station evaluations per second.
-//! - `run_case`: everything `planing run` does for this case: the hull at rest, the calm
-//!   running attitude (nested root find), its stability (a 20 s calm march), the 10 s wave
-//!   march with its full-resolution signals and history, and the response analysis.
+//! - `run_case_whole`: everything `planing run` computes for this case: the hull at rest, the
+//!   calm running attitude (nested root find) and its porpoising check (a calm march), the
+//!   wave march with its full-resolution signals and history (stopping once the response is
+//!   steady, at most 10 s), and the response analysis.
 
 mod common;
 

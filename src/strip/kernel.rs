@@ -429,7 +429,8 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool>(
         let u = k.uct - rel * k.st;
         let v = k.ust + rel * k.ct - k.td * x;
         let v_dot_known = k.td * u - ww_dot * k.ct;
-        let dv_dx = -k.td - ww_slope;
+        // ∂V/∂x' = −θ̇ − cosθ ∂w_w/∂x' (MODEL.md), with ∂w_w/∂x' = cosθ ∂w_w/∂x already.
+        let dv_dx = -k.td - k.ct * ww_slope;
         // f_h (known part, over k1), f_cfd (over k3), f_b (over k4).
         let momentum = if k.exit_rule & (h_dot < 0.0) {
             0.0

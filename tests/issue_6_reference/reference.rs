@@ -1,6 +1,6 @@
 //! The frozen reference: MODEL.md's section forces and integrals over uniform strips, one
 //! station at a time with one `sin_cos` each and a sequential sum, written the way the library
-//! read before issue 6's rewrite, and evaluated on [`Bounded`] numbers so that every result
+//! read before issue 6's rewrite (`section_forces` as of main 38e3acb), and evaluated on [`Bounded`] numbers so that every result
 //! carries the size of what it was computed from.
 
 use super::bounded::{Bounded, exact};
@@ -144,7 +144,9 @@ pub fn integrals(m: &PlaningModel, t: f64, y: &State) -> Reference {
         let u = u0 * ct - rel * st;
         let v = u0 * st + rel * ct - td * x;
         let v_dot_known = -ww_dot * ct + td * u;
-        let dv_dx = -td - ww_slope;
+        // ∂V/∂x' = −θ̇ − cosθ ∂w_w/∂x' (MODEL.md), with ∂w_w/∂x' = cosθ ∂w_w/∂x already
+        // (main's 07d76ab fix of a missing cosθ).
+        let dv_dx = -td - ct * ww_slope;
         let momentum = if o.exit_rule && h_dot.v < 0.0 {
             zero
         } else {
