@@ -1,6 +1,7 @@
 //! A fixed workload for instruction counts (callgrind), which, unlike timings, do not depend on
 //! what else the machine is doing. `rhs_workload` evaluates the 64 sampled states of preset B in
-//! the seed's wave `REPS` times; `march_workload` marches preset B `STEPS` RK4 steps;
+//! the seed's wave `REPS` times; `accelerations_workload` the same through
+//! `PlaningModel::accelerations` (the stages' path); `march_workload` marches preset B `STEPS` RK4 steps;
 //! `run_case_workload` is one whole `run_case` of the one-run benchmark's case. Run
 //! (benches/README.md):
 //!
@@ -30,6 +31,17 @@ fn rhs_workload(model: &PlaningModel, states: &[(f64, State)]) -> f64 {
     for _ in 0..REPS {
         for (t, y) in states {
             acc += model.evaluate(*t, black_box(y)).z_ddot_m_s2;
+        }
+    }
+    acc
+}
+
+#[inline(never)]
+fn accelerations_workload(model: &PlaningModel, states: &[(f64, State)]) -> f64 {
+    let mut acc = 0.0;
+    for _ in 0..REPS {
+        for (t, y) in states {
+            acc += model.accelerations(*t, black_box(y))[0];
         }
     }
     acc
@@ -79,6 +91,13 @@ fn main() {
         "rhs_workload: {} evaluations x {stations} stations = {rhs_stations} station evaluations, {:.2} ns each (wall clock)",
         REPS * states.len(),
         1e9 * rhs_s / rhs_stations
+    );
+
+    let clock = Instant::now();
+    black_box(accelerations_workload(&model, &states));
+    println!(
+        "accelerations_workload: the same {rhs_stations} station evaluations through PlaningModel::accelerations (what the stages take), {:.2} ns each (wall clock)",
+        1e9 * clock.elapsed().as_secs_f64() / rhs_stations
     );
 
     let (t0, y0) = states[0];

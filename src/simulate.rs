@@ -3,10 +3,10 @@
 //! state when the run diverges or the hull leaves the water.
 //!
 //! A step's end state is where the observer evaluates the model and, for the single-step
-//! schemes, where the next step's first stage (k₁) evaluates it again; PCA's closing
-//! evaluation is at the step's end state too. The march remembers its last evaluation
-//! (`Shared`) so that each such point is evaluated once: the same bits as evaluating twice,
-//! one evaluation per step fewer (a fifth of RK4's cost).
+//! schemes (PCE, RK4, RKM, RKF), where the next step's first stage (k₁) evaluates it again.
+//! The march remembers the observer's evaluation (`Shared`) so that each such point is
+//! evaluated once: the same bits, one evaluation per step fewer (a fifth of RK4's). The other
+//! stages need only the accelerations ([`PlaningModel::accelerations`]), not every integral.
 
 use crate::dynamics::{Evaluation, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::integrate::{FixedStepper, OdeSystem, Scheme};
@@ -46,27 +46,23 @@ pub struct MarchStats {
     pub steps: u64,
     /// Right-hand-side evaluations by the integrator (its stages, shared or not).
     pub rhs_evaluations: u64,
-    /// Evaluations made for the observer beyond those (one per step plus the start, less the
-    /// ones shared with a stage), so that `rhs_evaluations + diagnostic_evaluations` is the
-    /// number of evaluations computed.
+    /// Evaluations made for the observer (one per step plus the start) less those a stage
+    /// shared, so that `rhs_evaluations + diagnostic_evaluations` is the number of
+    /// evaluations computed (of which `steps + 1` full ones, for the observer, and the rest
+    /// the stages' accelerations only).
     pub diagnostic_evaluations: u64,
-    /// Evaluations the observer and a stage shared (same time and state, bit for bit).
+    /// Stages that took the observer's evaluation at the same time and state, bit for bit.
     pub shared_evaluations: u64,
 }
 
-/// Who made a remembered evaluation: a stage may reuse the observer's and the observer a
-/// stage's, never a party its own (so every reuse saves one of the observer's evaluations).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Party {
-    Stage,
-    Observer,
-}
-
-/// The model as the integrator and the observer see it, remembering the last evaluation
-/// with the exact bits of its time and state.
+/// The model as the integrator and the observer see it. The observer's (full) evaluation at a
+/// step's end is remembered with the exact bits of its time and state; a stage at exactly that
+/// point (the next step's first stage) takes its accelerations from it instead of evaluating
+/// again. Every other stage takes [`PlaningModel::accelerations`], which skips the integrals
+/// only the diagnostics use and gives the same bits.
 struct Shared<'m> {
     model: &'m PlaningModel,
-    last: Option<(Party, u64, [u64; 4], Evaluation)>,
+    last: Option<(u64, [u64; 4], [f64; 2])>,
     observer_calls: u64,
     shared: u64,
 }
@@ -81,32 +77,16 @@ impl<'m> Shared<'m> {
         }
     }
 
-    /// The remembered evaluation if `other` made it at exactly `(t, y)`.
-    fn recall(&mut self, other: Party, t: f64, y: &State) -> Option<Evaluation> {
-        match &self.last {
-            Some((by, tb, yb, e))
-                if *by == other && *tb == t.to_bits() && *yb == y.map(f64::to_bits) =>
-            {
-                self.shared += 1;
-                Some(*e)
-            }
-            _ => None,
-        }
-    }
-
-    fn evaluate(&mut self, by: Party, t: f64, y: &State) -> Evaluation {
-        let e = self.model.evaluate(t, y);
-        self.last = Some((by, t.to_bits(), y.map(f64::to_bits), e));
-        e
-    }
-
     /// The evaluation the observer sees at `(t, y)`.
     fn observe(&mut self, t: f64, y: &State) -> Evaluation {
         self.observer_calls += 1;
-        match self.recall(Party::Stage, t, y) {
-            Some(e) => e,
-            None => self.evaluate(Party::Observer, t, y),
-        }
+        let e = self.model.evaluate(t, y);
+        self.last = Some((
+            t.to_bits(),
+            y.map(f64::to_bits),
+            [e.z_ddot_m_s2, e.theta_ddot_rad_s2],
+        ));
+        e
     }
 }
 
@@ -114,16 +94,16 @@ impl OdeSystem<4> for Shared<'_> {
     /// The state derivative `(ż, θ̇, z̈, θ̈)`, as [`PlaningModel::derivative`].
     #[inline]
     fn rhs(&mut self, t: f64, y: &State) -> State {
-        let e = match self.recall(Party::Observer, t, y) {
-            Some(e) => e,
-            None => self.evaluate(Party::Stage, t, y),
+        let [z_ddot, theta_ddot] = match self.last {
+            Some((tb, yb, a)) if tb == t.to_bits() && yb == y.map(f64::to_bits) => {
+                // Each observed point serves one stage (so `shared` ≤ the observer's calls).
+                self.last = None;
+                self.shared += 1;
+                a
+            }
+            _ => self.model.accelerations(t, y),
         };
-        [
-            y[HEAVE_VEL],
-            y[PITCH_RATE],
-            e.z_ddot_m_s2,
-            e.theta_ddot_rad_s2,
-        ]
+        [y[HEAVE_VEL], y[PITCH_RATE], z_ddot, theta_ddot]
     }
 }
 
@@ -242,17 +222,24 @@ mod tests {
     #[test]
     fn sharing_evaluations_changes_no_bit_and_saves_one_per_step() {
         // The plain march this one replaced: the stepper on the model itself and a separate
-        // evaluation for the observer at every step. Sharing must reproduce it bit for bit.
+        // full evaluation for the observer at every step. Sharing must reproduce it bit for
+        // bit (and so must the stages' accelerations-only path, checked against full
+        // evaluations below).
         let y0: State = [-0.0165, 0.0745, 0.0, 0.0];
         let (dt, steps) = (0.002, 300u64);
         for scheme in Scheme::ALL {
             let mut m = model();
             let mut plain = Vec::new();
             let mut stepper = FixedStepper::<4>::new(scheme);
+            // Every stage a full evaluation, as before the accelerations-only path existed.
+            let mut full = |t: f64, y: &State| -> State {
+                let e = m.evaluate(t, y);
+                [y[2], y[3], e.z_ddot_m_s2, e.theta_ddot_rad_s2]
+            };
             let mut y = y0;
             plain.push((y, m.evaluate(0.0, &y)));
             for i in 0..steps {
-                stepper.step(&mut m, i as f64 * dt, &mut y, dt);
+                stepper.step(&mut full, i as f64 * dt, &mut y, dt);
                 plain.push((y, m.evaluate((i + 1) as f64 * dt, &y)));
             }
             let mut shared = Vec::new();
@@ -271,11 +258,11 @@ mod tests {
                 steps + 1,
                 "{scheme}: the observer saw every step and the start"
             );
-            if scheme != Scheme::Pca {
-                // Every step's first stage is the previous step's observed end state.
-                assert_eq!(stats.shared_evaluations, steps, "{scheme}");
-                assert_eq!(stats.diagnostic_evaluations, 1, "{scheme}");
-            }
+            // Every single-step scheme's first stage is the previous step's observed end
+            // state; PCA's history supplies f at a step's start, except for its very first
+            // (the observed start).
+            let expected = if scheme == Scheme::Pca { 1 } else { steps };
+            assert_eq!(stats.shared_evaluations, expected, "{scheme}");
         }
     }
 }

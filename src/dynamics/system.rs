@@ -16,6 +16,7 @@ use crate::integrate::OdeSystem;
 use crate::model::ModelOptions;
 use crate::strip::{
     ForceIntegrals, Instant, Quadrature, TransomCorrection, UniformStrips, integrate,
+    integrate_for_motion,
 };
 use crate::water::Water;
 use crate::waves::{Wave, ramp};
@@ -130,8 +131,23 @@ impl PlaningModel {
     /// Evaluate the equations of motion at `(t, y)`.
     pub fn evaluate(&self, t_s: f64, y: &State) -> Evaluation {
         let inst = self.instant(t_s, y);
-        let (st, ct) = (inst.sin_theta, inst.cos_theta);
         let ig = integrate(&inst, &self.hull, &self.quadrature);
+        self.solve(&inst, ig)
+    }
+
+    /// The accelerations `(z̈_G, θ̈)` at `(t, y)`, bit for bit those of [`Self::evaluate`],
+    /// without the integrals only the diagnostics use (see [`integrate_for_motion`]): what an
+    /// integrator's stages need, at about three quarters of the cost.
+    pub fn accelerations(&self, t_s: f64, y: &State) -> [f64; 2] {
+        let inst = self.instant(t_s, y);
+        let ig = integrate_for_motion(&inst, &self.hull, &self.quadrature);
+        let e = self.solve(&inst, ig);
+        [e.z_ddot_m_s2, e.theta_ddot_rad_s2]
+    }
+
+    /// Friction, the totals and the 2×2 added-mass system from the integrals `ig` at `inst`.
+    fn solve(&self, inst: &Instant, ig: ForceIntegrals) -> Evaluation {
+        let (st, ct) = (inst.sin_theta, inst.cos_theta);
         let friction_n = if self.options.friction {
             friction_drag_n(
                 self.water.density_kg_m3,
@@ -176,13 +192,8 @@ impl PlaningModel {
     /// The state derivative `(ż, θ̇, z̈, θ̈)`.
     #[inline]
     pub fn derivative(&self, t_s: f64, y: &State) -> State {
-        let e = self.evaluate(t_s, y);
-        [
-            y[HEAVE_VEL],
-            y[PITCH_RATE],
-            e.z_ddot_m_s2,
-            e.theta_ddot_rad_s2,
-        ]
+        let [z_ddot, theta_ddot] = self.accelerations(t_s, y);
+        [y[HEAVE_VEL], y[PITCH_RATE], z_ddot, theta_ddot]
     }
 
     /// The same model in another sea (the quadrature and its C_tr are kept).

@@ -117,7 +117,25 @@ impl ForceIntegrals {
 pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> ForceIntegrals {
     #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
     if let Quadrature::Uniform(strips) = quad {
-        return integrate_uniform(inst, hull, strips);
+        return integrate_uniform::<true>(inst, hull, strips);
+    }
+    integrate_by_node(inst, hull, quad)
+}
+
+/// The integrals the equations of motion need, bit for bit as [`integrate`] gives them: C_A,
+/// C_D, C_N, the known hydrodynamic, cross-flow and buoyancy forces and moments, the volume and
+/// the wetted area and keel length. On uniform strips the other coefficients (C_B, C_C,
+/// C_E … C_H, C_K, C_M, C_O … C_R, which only report how f_h is made up) are not summed and are
+/// NaN; other rules give them all.
+#[inline]
+pub fn integrate_for_motion(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    quad: &Quadrature,
+) -> ForceIntegrals {
+    #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
+    if let Quadrature::Uniform(strips) = quad {
+        return integrate_uniform::<false>(inst, hull, strips);
     }
     integrate_by_node(inst, hull, quad)
 }

@@ -64,7 +64,9 @@ struct Sums([V; N_SUMS]);
 impl Sums {
     /// Lane sums in a fixed pairwise order, scaled by the constant factors left out per station
     /// (`k1` on everything built from m_a, `k3` on f_cfd, `k4` on f_b), then the integrals.
-    fn finish(&self, k: &Consts) -> ForceIntegrals {
+    /// Without `ALL` the coefficients the motion does not need (C_B, C_C, C_E … C_H, C_K,
+    /// C_M, C_O … C_R) were not summed and are NaN.
+    fn finish<const ALL: bool>(&self, k: &Consts) -> ForceIntegrals {
         let lanes = |j: usize| {
             let v = &self.0[j];
             ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]))
@@ -77,7 +79,13 @@ impl Sums {
                 VOLUME | HALF_BEAMS | KEEL => 1.0,
                 _ => k.k1,
             };
-            scale * lanes(j)
+            let needed = ALL
+                || !matches!(j, C_B | C_C | C_E | C_F | C_G | C_H)
+                    && !matches!(
+                        j.checked_sub(MOMENTS),
+                        Some(C_B | C_C | C_E | C_F | C_G | C_H)
+                    );
+            if needed { scale * lanes(j) } else { f64::NAN }
         };
         ForceIntegrals {
             c_a: s(C_A),
@@ -230,12 +238,16 @@ impl Consts {
 
 /// The whole kernel; inlined into each instruction set's entry point in `simd.rs`.
 #[inline(always)]
-pub(super) fn body(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
+pub(super) fn body<const ALL: bool>(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    strips: &UniformStrips,
+) -> ForceIntegrals {
     let k = Consts::new(inst, hull);
     match (inst.wave, inst.options.orbital_depth_decay) {
-        (Wave::Calm, _) => stations::<false, false>(inst, &k, strips),
-        (Wave::Regular(_), false) => stations::<true, false>(inst, &k, strips),
-        (Wave::Regular(_), true) => stations::<true, true>(inst, &k, strips),
+        (Wave::Calm, _) => stations::<false, false, ALL>(inst, &k, strips),
+        (Wave::Regular(_), false) => stations::<true, false, ALL>(inst, &k, strips),
+        (Wave::Regular(_), true) => stations::<true, true, ALL>(inst, &k, strips),
     }
 }
 
@@ -299,7 +311,7 @@ impl Phase {
 }
 
 #[inline(always)]
-fn stations<const REGULAR: bool, const DECAY: bool>(
+fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
     inst: &Instant,
     k: &Consts,
     strips: &UniformStrips,
@@ -309,6 +321,14 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
     let w = strips.width_m();
     let n = xs.len();
     let mut sums = Sums([[0.0; LANES]; N_SUMS]);
+    // With only some sums used (`ALL` false) the compiler splits them into scalars and then
+    // spends more instructions packing lanes than the unused sums would cost (callgrind: 58
+    // instead of 47 per station); an opaque reference keeps them in memory, lane-parallel.
+    let sums = if ALL {
+        &mut sums
+    } else {
+        std::hint::black_box(&mut sums)
+    };
     let (wk, om) = match inst.wave {
         Wave::Regular(r) => (r.wavenumber_rad_m, r.frequency_rad_s),
         Wave::Calm => (0.0, 0.0),
@@ -322,7 +342,7 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
         }
         let x: &V = xs[j0..j0 + LANES].try_into().expect("chunk of LANES");
         let c: &V = ctr[j0..j0 + LANES].try_into().expect("chunk of LANES");
-        chunk_sums::<REGULAR, DECAY>(k, x, c, w, &[true; LANES], &phase, &mut sums);
+        chunk_sums::<REGULAR, DECAY, ALL>(k, x, c, w, &[true; LANES], &phase, sums);
     }
     let rest = n - full * LANES;
     if rest > 0 {
@@ -337,14 +357,14 @@ fn stations<const REGULAR: bool, const DECAY: bool>(
             c[l] = ctr[j0 + l];
             valid[l] = true;
         }
-        chunk_sums::<REGULAR, DECAY>(k, &x, &c, w, &valid, &phase, &mut sums);
+        chunk_sums::<REGULAR, DECAY, ALL>(k, &x, &c, w, &valid, &phase, sums);
     }
-    sums.finish(k)
+    sums.finish::<ALL>(k)
 }
 
 /// One chunk's contributions (MODEL.md's section formulas, lane by lane).
 #[inline(always)]
-fn chunk_sums<const REGULAR: bool, const DECAY: bool>(
+fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
     k: &Consts,
     x: &V,
     c_tr: &V,
@@ -446,21 +466,29 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool>(
         let wv = if wet { w } else { 0.0 };
         let wb = if k.transom_on_buoyancy { wc } else { wv };
         let wcx = wc * x;
-        let u_ma = u * m_a;
-        let q = [
-            m_a,
-            m_a * ww_dot,
-            m_a * ww,
-            momentum,
-            u * v * m_a_slope,
-            u_ma * ww_slope,
-            u_ma,
-            f_h,
-            f_cfd,
-        ];
-        for (j, qj) in q.iter().enumerate() {
-            s[j][l] += wc * qj;
-            s[MOMENTS + j][l] += wcx * qj;
+        if ALL {
+            let u_ma = u * m_a;
+            let q = [
+                m_a,
+                m_a * ww_dot,
+                m_a * ww,
+                momentum,
+                u * v * m_a_slope,
+                u_ma * ww_slope,
+                u_ma,
+                f_h,
+                f_cfd,
+            ];
+            for (j, qj) in q.iter().enumerate() {
+                s[j][l] += wc * qj;
+                s[MOMENTS + j][l] += wcx * qj;
+            }
+        } else {
+            // Only what the motion needs: C_A, C_D (mass matrix), f_h, f_cfd.
+            for (j, qj) in [(C_A, m_a), (F_H, f_h), (F_CFD, f_cfd)] {
+                s[j][l] += wc * qj;
+                s[MOMENTS + j][l] += wcx * qj;
+            }
         }
         s[C_N][l] += wcx * x * m_a;
         s[F_B][l] += wb * f_b;

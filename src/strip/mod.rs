@@ -11,7 +11,9 @@ pub mod section;
 mod simd;
 pub mod transom;
 
-pub use integrals::{ForceIntegrals, distribution, integrate, integrate_by_node};
+pub use integrals::{
+    ForceIntegrals, distribution, integrate, integrate_by_node, integrate_for_motion,
+};
 pub use quadrature::{Quadrature, UniformStrips};
 pub use section::{Instant, SectionForces, section_forces};
 pub use simd::{SimdPath, simd_path};

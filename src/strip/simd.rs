@@ -63,17 +63,18 @@ pub fn simd_path() -> SimdPath {
     })
 }
 
-/// The integrals of `inst` over `strips` on the chosen path.
-pub(crate) fn integrate_uniform(
+/// The integrals of `inst` over `strips` on the chosen path; with `ALL` false only those the
+/// motion needs (the others NaN, see `kernel.rs`).
+pub(crate) fn integrate_uniform<const ALL: bool>(
     inst: &Instant,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
-    integrate_on(simd_path(), inst, hull, strips)
+    integrate_on::<ALL>(simd_path(), inst, hull, strips)
 }
 
 /// The integrals on path `p`, which the CPU must support (as [`simd_path`] guarantees).
-fn integrate_on(
+fn integrate_on<const ALL: bool>(
     p: SimdPath,
     inst: &Instant,
     hull: &PrismaticHull,
@@ -82,28 +83,32 @@ fn integrate_on(
     match p {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: only chosen when the CPU reports AVX-512F (`widest`).
-        SimdPath::Avx512 => unsafe { integrate_avx512(inst, hull, strips) },
+        SimdPath::Avx512 => unsafe { integrate_avx512::<ALL>(inst, hull, strips) },
         #[cfg(target_arch = "x86_64")]
         // SAFETY: only chosen when the CPU reports AVX2 (`widest`).
-        SimdPath::Avx2 => unsafe { integrate_avx2(inst, hull, strips) },
-        _ => body(inst, hull, strips),
+        SimdPath::Avx2 => unsafe { integrate_avx2::<ALL>(inst, hull, strips) },
+        _ => body::<ALL>(inst, hull, strips),
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn integrate_avx512(
+fn integrate_avx512<const ALL: bool>(
     inst: &Instant,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
-    body(inst, hull, strips)
+    body::<ALL>(inst, hull, strips)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn integrate_avx2(inst: &Instant, hull: &PrismaticHull, strips: &UniformStrips) -> ForceIntegrals {
-    body(inst, hull, strips)
+fn integrate_avx2<const ALL: bool>(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    strips: &UniformStrips,
+) -> ForceIntegrals {
+    body::<ALL>(inst, hull, strips)
 }
 
 #[cfg(test)]
@@ -128,6 +133,16 @@ mod tests {
         let water = Water::default();
         let wave = Wave::Regular(RegularWave::new(0.0255, 3.45, water.gravity_m_s2));
         PlaningModel::new(hull, water, 6.0, wave, options, sections, 1.2)
+    }
+
+    fn bits(f: &ForceIntegrals) -> Vec<u64> {
+        serde_json::to_value(f)
+            .unwrap()
+            .as_object()
+            .unwrap()
+            .values()
+            .map(|v| v.as_f64().unwrap_or(f64::NAN).to_bits())
+            .collect()
     }
 
     #[test]
@@ -157,12 +172,34 @@ mod tests {
                     let t = 0.15 * i as f64;
                     let y = [-0.01 + 0.001 * i as f64, 0.07, 0.1, -0.3];
                     let inst = model.instant(t, &y);
-                    let base = integrate_on(SimdPath::Portable, &inst, &model.hull, strips);
+                    let h = &model.hull;
+                    let base = integrate_on::<true>(SimdPath::Portable, &inst, h, strips);
+                    let motion = integrate_on::<false>(SimdPath::Portable, &inst, h, strips);
                     assert!(base.wetted_keel_m > 0.0);
                     for &p in &paths {
-                        assert_eq!(integrate_on(p, &inst, &model.hull, strips), base, "{p:?}");
+                        assert_eq!(integrate_on::<true>(p, &inst, h, strips), base, "{p:?}");
+                        let m = integrate_on::<false>(p, &inst, h, strips);
+                        // NaN ≠ NaN: compare bits, so the skipped coefficients match too.
+                        assert_eq!(bits(&m), bits(&motion), "{p:?}");
                     }
-                    assert_eq!(integrate_uniform(&inst, &model.hull, strips), base);
+                    assert_eq!(integrate_uniform::<true>(&inst, h, strips), base);
+                    // What the motion needs is the same with or without the other coefficients.
+                    for (a, b) in [
+                        (motion.c_a, base.c_a),
+                        (motion.c_d, base.c_d),
+                        (motion.c_n, base.c_n),
+                        (motion.f_h_known_n, base.f_h_known_n),
+                        (motion.m_h_known_n_m, base.m_h_known_n_m),
+                        (motion.f_cfd_n, base.f_cfd_n),
+                        (motion.m_cfd_n_m, base.m_cfd_n_m),
+                        (motion.f_b_n, base.f_b_n),
+                        (motion.m_b_n_m, base.m_b_n_m),
+                        (motion.wetted_area_m2, base.wetted_area_m2),
+                        (motion.wetted_keel_m, base.wetted_keel_m),
+                    ] {
+                        assert_eq!(a.to_bits(), b.to_bits());
+                    }
+                    assert!(motion.c_b.is_nan() && motion.c_r.is_nan());
                 }
             }
         }
