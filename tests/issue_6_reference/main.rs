@@ -1,7 +1,8 @@
 //! Issue 6 regression: the optimised right-hand side must be the same physics as the
 //! straightforward one. The hot path (`PlaningModel::evaluate` → `integrate`) was rewritten for
 //! speed (structure of arrays over stations, wave phase advanced by rotation, dry stations
-//! skipped, work shared between a step's observer evaluation and the next step's first stage).
+//! skipped, work shared between a step's observer evaluation and the next step's first stage,
+//! stages that sum only the integrals the motion needs).
 //! None of that may change a result beyond round-off. [`reference`] keeps, frozen, a plain
 //! per-station evaluation of MODEL.md as the code read before the rewrite, and these tests hold
 //! the library to it: every force integral C_A … C_R and total, the accelerations, and a short
@@ -165,10 +166,9 @@ fn integrals_match_the_reference_in_waves_and_calm_at_every_station_count() {
     }
 }
 
-#[test]
-fn integrals_match_the_reference_under_every_model_option() {
+fn option_variants() -> Vec<ModelOptions> {
     let d = ModelOptions::default();
-    let variants = [
+    vec![
         ModelOptions {
             immersion: Immersion::Cos,
             ..d
@@ -204,9 +204,38 @@ fn integrals_match_the_reference_under_every_model_option() {
             friction: false,
             ..d
         },
-    ];
-    for (i, o) in variants.iter().enumerate() {
+    ]
+}
+
+#[test]
+fn integrals_match_the_reference_under_every_model_option() {
+    for (i, o) in option_variants().iter().enumerate() {
         check_integrals(&preset_b(77, true, *o), &format!("option variant {i}"));
+    }
+}
+
+#[test]
+fn the_stages_accelerations_are_the_full_evaluations_bit_for_bit() {
+    // Integrator stages take `accelerations`, which skips the integrals only diagnostics use;
+    // the motion must not notice: the same bits as `evaluate`, in waves and calm, every option.
+    for o in option_variants()
+        .into_iter()
+        .chain([ModelOptions::default()])
+    {
+        for waves in [true, false] {
+            let model = preset_b(61, waves, o);
+            let eq = steady_attitude(&model).unwrap();
+            for (t, y) in states(eq.attitude.heave_m, eq.attitude.trim_rad, model.ramp_s) {
+                let e = model.evaluate(t, &y);
+                let [z, th] = model.accelerations(t, &y);
+                assert_eq!(z.to_bits(), e.z_ddot_m_s2.to_bits(), "{o:?} t {t} y {y:?}");
+                assert_eq!(
+                    th.to_bits(),
+                    e.theta_ddot_rad_s2.to_bits(),
+                    "{o:?} t {t} y {y:?}"
+                );
+            }
+        }
     }
 }
 
