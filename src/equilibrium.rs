@@ -112,7 +112,15 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
     if let Some(e) = failure {
         return Err(e);
     }
-    let theta = theta.expect("bracket straddles zero");
+    // The scan checked the signs, but an infinite end value makes no usable bracket.
+    let Some(theta) = theta else {
+        return Err(EquilibriumError::NoTrimBalance {
+            lo_deg: TRIM_SEARCH_DEG.0,
+            hi_deg: TRIM_SEARCH_DEG.1,
+            m_lo_n_m: br.fa,
+            m_hi_n_m: br.fb,
+        });
+    };
     let z = balance_heave(&calm, theta)?;
     Ok(SteadyAttitude {
         attitude: Attitude {
@@ -152,7 +160,11 @@ pub fn balance_heave(model: &PlaningModel, theta: f64) -> Result<f64, Equilibriu
         trim_deg: theta.to_degrees(),
         depth_m: depth,
     })?;
-    Ok(find_root(r, br, HEAVE_TOL_M, 200).expect("bracket straddles zero"))
+    // The search checked the signs, but an infinite end value makes no usable bracket.
+    find_root(r, br, HEAVE_TOL_M, 200).ok_or(EquilibriumError::NoHeaveBalance {
+        trim_deg: theta.to_degrees(),
+        depth_m: br.b - br.a,
+    })
 }
 
 /// Verdict of a calm time march from the steady attitude.

@@ -23,12 +23,16 @@
 //! | [`integrate`] | PCE, PCA, RK4, RKM, RKF behind one stepper |
 //! | [`equilibrium`] | steady calm-water running attitude and its stability |
 //! | [`simulate`] | a time-marched run: ramp, history, divergence checks |
+//! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`analysis`] | peaks, statistics, steady state, RMSE |
+//! | [`diagnostics`] | warnings for numerics or regimes that cannot work; steadiness required |
 //! | [`io`] | case files, presets, output files, plots |
 
 pub mod analysis;
+pub mod diagnostics;
 pub mod dynamics;
+pub mod envelope;
 pub mod equilibrium;
 pub mod hull;
 pub mod integrate;

@@ -7,6 +7,7 @@ use clap::Parser;
 use cli::{Cli, Command};
 use planing::io::case::CaseError;
 use planing::io::presets;
+use planing::sweep::SweepError;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -21,6 +22,12 @@ fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             if e.downcast_ref::<CaseError>().is_some() {
                 ExitCode::from(2)
+            } else if matches!(
+                e.downcast_ref::<SweepError>(),
+                Some(SweepError::Interrupted { .. })
+            ) {
+                // 128 + SIGINT, as a shell reports a process stopped by Ctrl-C.
+                ExitCode::from(130)
             } else {
                 ExitCode::from(1)
             }

@@ -4,6 +4,7 @@
 
 use crate::analysis::{AnalysisError, ExtremaStatistics, PeakStatistics, Series};
 use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::{
     EquilibriumError, Stability, StabilitySettings, SteadyAttitude, calm_stability, steady_attitude,
 };
@@ -24,6 +25,8 @@ pub enum RunError {
     Rest(EquilibriumError),
     #[error(transparent)]
     March(#[from] MarchError),
+    #[error(transparent)]
+    OutOfEnvelope(#[from] OutOfEnvelope),
     #[error("response analysis: {0}")]
     Analysis(#[from] AnalysisError),
     #[error(
@@ -229,7 +232,9 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
     let z_eq = eq.attitude.heave_m;
     let wave = case.wave;
     let ramp_s = n.ramp_s;
-    let (_, stats) = march(&mut model, n.integrator, n.dt_s, 0.0, y0, steps, |s| {
+    let envelope = Envelope::default();
+    let mut outside = None;
+    let (y_end, stats) = march(&mut model, n.integrator, n.dt_s, 0.0, y0, steps, |s| {
         let e: &Evaluation = s.evaluation;
         let y = s.state;
         let cg_up = -e.z_ddot_m_s2 / g;
@@ -241,6 +246,10 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
                 crate::waves::ramp(s.t_s, ramp_s),
             )
             .elevation_m;
+        if let Err(e) = envelope.check_sample(s.t_s, y, cg_up, bow_up) {
+            outside = Some(e);
+            return ControlFlow::Break(());
+        }
         signals.t_s.push(s.t_s);
         signals.heave_up_m.push(z_eq - y[HEAVE]);
         signals.pitch_rad.push(y[PITCH]);
@@ -269,6 +278,9 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
         step += 1;
         ControlFlow::Continue(())
     })?;
+    if let Some(e) = outside {
+        return Err(e.into());
+    }
     let response = match case.wave {
         Wave::Calm => None,
         Wave::Regular(w) => Some(response_of(
@@ -279,6 +291,9 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
             n.duration_s,
         )?),
     };
+    if let Some(r) = &response {
+        envelope.check_raos(r.heave_rao, r.pitch_rao, n.duration_s, &y_end)?;
+    }
     Ok(RunResult {
         case: case.clone(),
         equilibrium: report,

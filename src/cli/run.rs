@@ -3,6 +3,7 @@
 use super::case_args::CaseArgs;
 use anyhow::Result;
 use clap::Args;
+use planing::diagnostics::{check_case, require_steady};
 use planing::io::output::{create_dir, write_csv, write_json};
 use planing::io::summary::RunSummary;
 use planing::run::run_case;
@@ -15,12 +16,22 @@ pub struct RunArgs {
     /// Output directory (created); default out/<case name>.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Fail (exit 1, no files) when the calm run porpoises, instead of reporting the unstable
+    /// equilibrium with its limit cycle.
+    #[arg(long)]
+    pub require_steady: bool,
 }
 
 pub fn run(args: &RunArgs) -> Result<()> {
     let file = args.case.case_file()?;
     let case = file.resolve()?;
+    for w in check_case(&case) {
+        eprintln!("warning: {w}");
+    }
     let result = run_case(&case)?;
+    if args.require_steady {
+        require_steady(&result.stability, result.equilibrium.trim_deg.to_radians())?;
+    }
     let out = args
         .out
         .clone()
@@ -29,6 +40,10 @@ pub fn run(args: &RunArgs) -> Result<()> {
     write_csv(&out.join("history.csv"), &result.history)?;
     let summary = RunSummary::new(&file, &result);
     write_json(&out.join("summary.json"), &summary)?;
+    // The case's own warnings were printed before the run; the rest come from the run.
+    for w in summary.warnings.iter().skip(check_case(&case).len()) {
+        eprintln!("warning: {}", w.message);
+    }
     print_summary(&summary);
     println!("wrote {}", out.display());
     Ok(())

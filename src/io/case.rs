@@ -2,6 +2,7 @@
 //! runs. Every table is read with `deny_unknown_fields`, so a misspelt key is an error. Degrees
 //! and V/√L exist only here, at the edge; the resolved [`Case`] is SI with radians.
 
+use crate::equilibrium::StabilitySettings;
 use crate::hull::PrismaticHull;
 use crate::integrate::Scheme;
 use crate::model::{AddedMassCoefficient, ModelOptions};
@@ -15,6 +16,13 @@ use std::path::{Path, PathBuf};
 pub const MAX_WAVE_STEEPNESS: f64 = 1.0 / 7.0;
 /// Fewest stations accepted.
 pub const MIN_SECTIONS: usize = 2;
+/// Most stations accepted: ten times the seed's largest force study (1000 stations), far past
+/// where uniform strips stop changing the answer; more only spends memory and time.
+pub const MAX_SECTIONS: usize = 10_000;
+/// Most time steps one march may take (the run, or the 20 s calm stability march). Every step's
+/// signals are kept for the analysis (six f64 each), so this bounds a run's memory to about
+/// 0.5 GB and its wall time by its own settings, whatever the case file says.
+pub const MAX_STEPS: f64 = 1.0e7;
 
 /// A bad case: reading, parsing or a value out of range.
 #[derive(Debug, thiserror::Error)]
@@ -203,7 +211,7 @@ impl CaseFile {
     pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
         toml::from_str(text).map_err(|e| CaseError::Parse {
             path: path.to_owned(),
-            message: e.to_string(),
+            message: printable(&e.to_string()),
         })
     }
 
@@ -214,6 +222,9 @@ impl CaseFile {
 
     /// Validate every value and resolve the case to SI.
     pub fn resolve(&self) -> Result<Case, CaseError> {
+        if let Some(name) = &self.name {
+            check_name(name)?;
+        }
         let w = &self.water;
         positive("water.density_kg_m3", w.density_kg_m3)?;
         positive("water.kinematic_viscosity_m2_s", w.kinematic_viscosity_m2_s)?;
@@ -259,6 +270,31 @@ impl CaseFile {
                 ));
             }
         };
+        let mass_field = if h.mass_kg.is_some() {
+            "hull.mass_kg"
+        } else {
+            "hull.displacement_m3"
+        };
+        let given_mass = h.mass_kg.or(h.displacement_m3).unwrap_or(mass_kg);
+        derived_positive(mass_field, given_mass, mass_kg, "mass M in kg")?;
+        derived_positive(
+            mass_field,
+            given_mass,
+            mass_kg * w.gravity_m_s2,
+            "weight M g",
+        )?;
+        derived_positive(
+            "hull.gyradius_m",
+            h.gyradius_m,
+            mass_kg * h.gyradius_m * h.gyradius_m,
+            "pitch inertia M k²",
+        )?;
+        derived_positive(
+            "hull.deadrise_deg",
+            h.deadrise_deg,
+            h.deadrise_deg.to_radians(),
+            "angle in radians",
+        )?;
         let hull = PrismaticHull {
             length_m: h.length_m,
             beam_m: h.beam_m,
@@ -294,6 +330,12 @@ impl CaseFile {
                 ));
             }
         };
+        let (speed_field, given_speed) = match (s.speed_m_s, s.v_over_sqrt_l) {
+            (Some(v), _) => ("speed.speed_m_s", v),
+            (None, Some(r)) => ("speed.v_over_sqrt_l", r),
+            (None, None) => ("speed.beam_froude", s.beam_froude.unwrap_or(speed_m_s)),
+        };
+        derived_positive(speed_field, given_speed, speed_m_s, "speed in m/s")?;
 
         let wave = match &self.wave {
             None => Wave::Calm,
@@ -330,17 +372,44 @@ impl CaseFile {
                         "H/λ at most 1/7 = 0.1429 (breaking limit)",
                     ));
                 }
-                Wave::Regular(RegularWave::new(height_m, length_m, w.gravity_m_s2))
+                let (h_field, h_given) = match ws.height_m {
+                    Some(hm) => ("wave.height_m", hm),
+                    None => (
+                        "wave.height_over_beam",
+                        ws.height_over_beam.unwrap_or(height_m),
+                    ),
+                };
+                derived_positive(h_field, h_given, 0.5 * height_m, "amplitude H/2 in m")?;
+                let (l_field, l_given) = match ws.length_m {
+                    Some(l) => ("wave.length_m", l),
+                    None => (
+                        "wave.length_over_hull",
+                        ws.length_over_hull.unwrap_or(length_m),
+                    ),
+                };
+                derived_positive(l_field, l_given, length_m, "length in m")?;
+                let rw = RegularWave::new(height_m, length_m, w.gravity_m_s2);
+                let period_s = rw.encounter_period_s(speed_m_s);
+                if !(period_s.is_finite() && period_s > 0.0) {
+                    return Err(CaseError::invalid(
+                        "wave.length_m",
+                        length_m,
+                        format!(
+                            "a length whose encounter period is finite and > 0 (got {period_s} s)"
+                        ),
+                    ));
+                }
+                Wave::Regular(rw)
             }
         };
 
         let n = &self.numerics;
         positive("numerics.dt_s", n.dt_s)?;
-        if n.sections < MIN_SECTIONS {
+        if !(MIN_SECTIONS..=MAX_SECTIONS).contains(&n.sections) {
             return Err(CaseError::invalid(
                 "numerics.sections",
                 n.sections,
-                format!("at least {MIN_SECTIONS}"),
+                format!("between {MIN_SECTIONS} and {MAX_SECTIONS}"),
             ));
         }
         positive("numerics.output_interval_s", n.output_interval_s)?;
@@ -353,6 +422,13 @@ impl CaseFile {
         }
         let period_s = wave.regular().map(|rw| rw.encounter_period_s(speed_m_s));
         let ramp_s = period_s.map_or(0.0, |p| n.ramp_periods * p);
+        if !ramp_s.is_finite() {
+            return Err(CaseError::invalid(
+                "numerics.ramp_periods",
+                n.ramp_periods,
+                format!("a number whose ramp, ramp_periods × T_e, is finite (got {ramp_s} s)"),
+            ));
+        }
         let duration_s = match n.duration_s {
             Some(d) => positive("numerics.duration_s", d)?,
             None => period_s.map_or(10.0, |p| (ramp_s + 20.0 * p).max(10.0)),
@@ -362,6 +438,21 @@ impl CaseFile {
                 "numerics.dt_s",
                 n.dt_s,
                 format!("at most numerics.duration_s = {duration_s}"),
+            ));
+        }
+        // The longest march of the run: its own, or the calm stability march.
+        let stability_s = StabilitySettings::new(n.integrator, n.dt_s).duration_s;
+        let longest_s = duration_s.max(stability_s);
+        let march_steps = longest_s / n.dt_s;
+        if march_steps.is_nan() || march_steps > MAX_STEPS {
+            return Err(CaseError::invalid(
+                "numerics.dt_s",
+                n.dt_s,
+                format!(
+                    "at least {:.3e} s: {longest_s} s (numerics.duration_s, or the {stability_s} s calm stability march) in steps of it would be {:.3e} steps, more than {MAX_STEPS:.0e}",
+                    longest_s / MAX_STEPS,
+                    longest_s / n.dt_s
+                ),
             ));
         }
         let output_every_steps = ((n.output_interval_s / n.dt_s).round() as u64).max(1);
@@ -403,6 +494,60 @@ fn finite(field: &str, v: f64) -> Result<f64, CaseError> {
         Ok(v)
     } else {
         Err(CaseError::invalid(field, v, "a finite number"))
+    }
+}
+
+/// Longest case name accepted (bytes): it names the default output directory.
+pub const MAX_NAME_BYTES: usize = 100;
+
+/// The case name becomes a directory name (`out/<name>`): no path separators, no control
+/// characters, not empty, `.` or `..`, so a case file cannot send its output elsewhere.
+fn check_name(name: &str) -> Result<(), CaseError> {
+    let ok = !name.is_empty()
+        && name.len() <= MAX_NAME_BYTES
+        && name != "."
+        && name != ".."
+        && !name
+            .chars()
+            .any(|c| c == '/' || c == '\\' || c.is_control());
+    if ok {
+        Ok(())
+    } else {
+        Err(CaseError::invalid(
+            "name",
+            format!("{name:?}"),
+            format!(
+                "1 to {MAX_NAME_BYTES} bytes without '/', '\\' or control characters, not \".\" or \"..\""
+            ),
+        ))
+    }
+}
+
+/// `text` with control characters other than newline and tab escaped, so that an error message
+/// quoting a case file cannot drive the terminal it is printed on.
+fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() && c != '\n' && c != '\t' {
+                c.escape_unicode().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
+/// A quantity derived from `field` must stay finite and positive: a finite, positive input
+/// can still overflow to infinity or underflow to zero in a product (M = ρ∇, W = M g, M k², U).
+fn derived_positive(field: &str, value: f64, derived: f64, what: &str) -> Result<(), CaseError> {
+    if derived.is_finite() && derived > 0.0 {
+        Ok(())
+    } else {
+        Err(CaseError::invalid(
+            field,
+            value,
+            format!("a value whose {what} is finite and > 0 (got {derived})"),
+        ))
     }
 }
 

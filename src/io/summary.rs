@@ -2,6 +2,7 @@
 //! running condition, the wave response and the cost.
 
 use super::case::{Case, CaseFile};
+use crate::diagnostics::{Diagnostic, check_run};
 use crate::run::{EquilibriumReport, Response, RunResult};
 use serde::Serialize;
 
@@ -25,6 +26,8 @@ pub struct RunSummary {
     pub diagnostic_evaluations: u64,
     /// Station evaluations per second over the whole run.
     pub station_evaluations_per_s: f64,
+    /// Numerics or regime that may not give a trustworthy answer ([`crate::diagnostics`]).
+    pub warnings: Vec<Diagnostic>,
 }
 
 impl RunSummary {
@@ -45,6 +48,10 @@ impl RunSummary {
             diagnostic_evaluations: result.march.diagnostic_evaluations,
             station_evaluations_per_s: (evals as f64 * result.case.numerics.sections as f64)
                 / result.wall_time_s.max(1e-9),
+            warnings: check_run(result)
+                .into_iter()
+                .map(Diagnostic::from)
+                .collect(),
         }
     }
 }

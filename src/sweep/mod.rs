@@ -6,7 +6,14 @@
 //! with a single `write` of a whole line and flushed. A line cut short by a kill is ignored on
 //! resume (that run simply runs again). Results are returned in the order of the jobs, so the
 //! final files do not depend on which thread finished first or on where a sweep was resumed.
+//!
+//! A journal key must identify everything that determines a run's result, or a resume with
+//! changed settings would mix old results into new files: [`content_key`] makes one from the
+//! job itself. Keys must be unique within a sweep ([`SweepError::DuplicateKey`]). A journaled
+//! sweep stops cleanly on the first SIGINT or SIGTERM ([`interrupt`],
+//! [`SweepError::Interrupted`]).
 
+pub mod interrupt;
 pub mod journal;
 
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -32,6 +39,31 @@ pub enum Outcome<T> {
 pub enum SweepError {
     #[error("sweep journal {path}: {message}")]
     Journal { path: String, message: String },
+    #[error("two jobs of one sweep share the journal key \"{key}\"")]
+    DuplicateKey { key: String },
+    #[error(
+        "interrupted: {finished} of {total} runs are finished and in the journal {journal}; rerun the same command with --resume to run only the {} missing",
+        total - finished
+    )]
+    Interrupted {
+        finished: usize,
+        total: usize,
+        journal: String,
+    },
+}
+
+/// A journal key from a job's content: `label` and a 64-bit FNV-1a hash of the job as JSON, so
+/// that a job whose settings changed is not taken from an old journal.
+pub fn content_key<J: Serialize>(label: &str, job: &J) -> String {
+    let text = serde_json::to_string(job).unwrap_or_default();
+    format!("{label}#{:016x}", fnv1a_64(text.as_bytes()))
+}
+
+/// FNV-1a, 64 bit (Fowler, Noll, Vo): stable across runs and platforms, unlike std's hasher.
+fn fnv1a_64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
 }
 
 /// A progress bar on stderr when it is a terminal, hidden otherwise.
@@ -73,10 +105,16 @@ where
     K: Fn(&J) -> String + Sync,
     F: Fn(&J) -> Result<T, String> + Sync,
 {
+    let mut seen = std::collections::HashSet::with_capacity(jobs.len());
+    if let Some(k) = jobs.iter().map(&key).find(|k| !seen.insert(k.clone())) {
+        return Err(SweepError::DuplicateKey { key: k });
+    }
     let journal = match journal_path {
         Some(p) => Some(Journal::open(p, resume)?),
         None => None,
     };
+    // Only a journaled sweep has something to save by stopping cleanly.
+    let _interrupts = journal.as_ref().map(|_| interrupt::install());
     let done: HashMap<String, Outcome<T>> = match &journal {
         Some(j) if resume => j.finished()?,
         _ => HashMap::new(),
@@ -85,10 +123,13 @@ where
         .filter(|&i| !done.contains_key(&key(&jobs[i])))
         .collect();
     let bar = progress_bar(todo.len() as u64, what);
-    let fresh: Vec<(usize, Outcome<T>)> = todo
+    let fresh: Vec<(usize, Option<Outcome<T>>)> = todo
         .par_iter()
         .progress_with(bar.clone())
         .map(|&i| {
+            if journal.is_some() && interrupt::requested() {
+                return (i, None);
+            }
             let outcome = match f(&jobs[i]) {
                 Ok(t) => Outcome::Done(t),
                 Err(e) => Outcome::Failed(e),
@@ -97,11 +138,24 @@ where
                 // A journal that cannot be written must not lose the run's result in memory.
                 let _ = j.append(&key(&jobs[i]), &outcome);
             }
-            (i, outcome)
+            (i, Some(outcome))
         })
         .collect();
     bar.finish_and_clear();
-    let mut by_index: HashMap<usize, Outcome<T>> = fresh.into_iter().collect();
+    let skipped = fresh.iter().filter(|(_, o)| o.is_none()).count();
+    if skipped > 0 {
+        return Err(SweepError::Interrupted {
+            finished: jobs.len() - skipped,
+            total: jobs.len(),
+            journal: journal_path
+                .map(|p| p.display().to_string())
+                .unwrap_or_default(),
+        });
+    }
+    let mut by_index: HashMap<usize, Outcome<T>> = fresh
+        .into_iter()
+        .filter_map(|(i, o)| o.map(|o| (i, o)))
+        .collect();
     Ok((0..jobs.len())
         .map(|i| {
             by_index
@@ -144,5 +198,31 @@ mod tests {
         let third = run(&jobs, |j| j.to_string(), Some(&path), true, "t", f).unwrap();
         assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 21);
         assert_eq!(third, first);
+    }
+
+    #[test]
+    fn duplicate_keys_are_refused_before_anything_runs() {
+        let jobs = [1u32, 2, 1];
+        let r = run(
+            &jobs,
+            |j| j.to_string(),
+            None,
+            false,
+            "t",
+            |_| -> Result<u32, String> { panic!("nothing may run") },
+        );
+        assert!(matches!(r, Err(SweepError::DuplicateKey { key }) if key == "1"));
+    }
+
+    #[test]
+    fn content_keys_follow_the_job_and_are_stable() {
+        let a = content_key("rao", &(0.111, 3.0));
+        assert_eq!(a, content_key("rao", &(0.111, 3.0)));
+        assert_ne!(a, content_key("rao", &(0.111, 3.0000000001)));
+        assert!(a.starts_with("rao#") && a.len() == 4 + 16, "{a}");
+        // The published FNV-1a 64 test vectors.
+        assert_eq!(fnv1a_64(b""), 0xcbf2_9ce4_8422_2325);
+        assert_eq!(fnv1a_64(b"a"), 0xaf63_dc4c_8601_ec8c);
+        assert_eq!(fnv1a_64(b"foobar"), 0x8594_4171_f739_67e8);
     }
 }

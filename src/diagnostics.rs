@@ -1,0 +1,286 @@
+//! Diagnostics: warnings, with the numbers involved, when a case's numerics or regime cannot give
+//! a trustworthy answer, and the error for a porpoising calm run when a steady attitude is
+//! required (issue 7, item 4).
+//!
+//! Before a run, [`check_case`] looks at the resolved case: a time step too coarse for the
+//! encounter period, stations too far apart for the wavelength, a speed below the planing range.
+//! After it, [`check_stability`] reports a calm run that porpoises; [`check_run`] gives both.
+//! `planing run` prints them to stderr and writes them to `summary.json` (`warnings`). A hull
+//! that leaves the water is an error of the march itself
+//! ([`crate::simulate::MarchError::LeftWater`], with the time and state); a porpoising calm run
+//! is an error only where a steady attitude is required ([`require_steady`]).
+
+use crate::equilibrium::Stability;
+use crate::io::case::Case;
+use crate::run::RunResult;
+use crate::waves::Wave;
+use serde::Serialize;
+
+/// Fewest time steps per encounter period T_e. A fixed-step scheme resolves a harmonic response
+/// with ~20 steps per period, but the water-entry force peaks last a small fraction of T_e; the
+/// seed's converged runs (Δt < 0.002 s at T_e ≈ 0.3–0.6 s) have 150–300.
+pub const MIN_STEPS_PER_ENCOUNTER_PERIOD: f64 = 50.0;
+/// Fewest stations per wavelength: a station spacing above λ/20 samples the wave surface along
+/// the hull too coarsely (a midpoint rule with 20 nodes per wavelength already errs by about
+/// 1 % in the integral of a cosine's square, MODEL.md's uniform-strip first-order behaviour).
+pub const MIN_STATIONS_PER_WAVELENGTH: f64 = 20.0;
+/// Lowest V/√L (knots/√feet) of the planing range: MODEL.md validates calm water from V/√L 4
+/// to 6 and says the model is not valid in the displacement range, V/√L ≈ 2 (it omits
+/// wave-making resistance; a_bf = 0.5 is the planing-speed buoyancy). 3 lies between.
+pub const MIN_PLANING_V_OVER_SQRT_L: f64 = 3.0;
+
+/// A calm run that porpoises: the numbers of its limit cycle.
+#[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
+#[error(
+    "the calm run porpoises: pitch double amplitude {pitch_double_amplitude_deg:.3}° above the {threshold_deg:.3}° threshold (heave double amplitude {heave_double_amplitude_m:.4} m{}), so trim {trim_deg:.3}° is an unstable equilibrium, not a steady running attitude",
+    period_text(.period_s)
+)]
+pub struct Porpoising {
+    /// The solved (unstable) equilibrium trim (deg).
+    pub trim_deg: f64,
+    pub pitch_double_amplitude_deg: f64,
+    pub heave_double_amplitude_m: f64,
+    pub threshold_deg: f64,
+    /// Period of the limit cycle (s), when at least two cycles were seen.
+    pub period_s: Option<f64>,
+}
+
+fn period_text(p: &Option<f64>) -> String {
+    p.map(|p| format!(", period {p:.3} s")).unwrap_or_default()
+}
+
+/// A warning: the run goes on, but its result may not mean what it seems.
+#[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Warning {
+    #[error(
+        "time step {dt_s} s is coarse for the encounter period {encounter_period_s:.4} s: {steps_per_period:.1} steps per period, fewer than {minimum}; use numerics.dt_s ≤ {suggested_dt_s:.3e} s"
+    )]
+    CoarseTimeStep {
+        dt_s: f64,
+        encounter_period_s: f64,
+        steps_per_period: f64,
+        minimum: f64,
+        suggested_dt_s: f64,
+    },
+    #[error(
+        "{sections} sections are too few for the wavelength {wavelength_m:.4} m: station spacing {spacing_m:.4} m is more than λ/{minimum} ({stations_per_wavelength:.1} stations per wavelength); use numerics.sections ≥ {suggested_sections}"
+    )]
+    CoarseSections {
+        sections: usize,
+        spacing_m: f64,
+        wavelength_m: f64,
+        stations_per_wavelength: f64,
+        minimum: f64,
+        suggested_sections: usize,
+    },
+    #[error(
+        "speed {speed_m_s:.3} m/s (V/√L {v_over_sqrt_l:.2}, beam Froude number {beam_froude:.2}) is below the planing range V/√L ≥ {minimum}: the model omits wave-making resistance and its buoyancy factor assumes planing"
+    )]
+    SpeedBelowPlaning {
+        speed_m_s: f64,
+        v_over_sqrt_l: f64,
+        beam_froude: f64,
+        minimum: f64,
+    },
+    #[error("{0}")]
+    Porpoising(Porpoising),
+}
+
+/// A steady attitude was required but the calm run porpoises.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("a steady running attitude was required, but {0}")]
+pub struct NotSteady(pub Porpoising);
+
+/// One warning as `summary.json` lists it: its message, its kind and its numbers.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Diagnostic {
+    pub message: String,
+    #[serde(flatten)]
+    pub warning: Warning,
+}
+
+impl From<Warning> for Diagnostic {
+    fn from(warning: Warning) -> Self {
+        Self {
+            message: warning.to_string(),
+            warning,
+        }
+    }
+}
+
+/// Warnings about a resolved case's numerics and regime, before it runs.
+pub fn check_case(case: &Case) -> Vec<Warning> {
+    let mut out = Vec::new();
+    let n = &case.numerics;
+    if let Wave::Regular(w) = case.wave {
+        let period_s = w.encounter_period_s(case.speed_m_s);
+        let steps_per_period = period_s / n.dt_s;
+        if steps_per_period < MIN_STEPS_PER_ENCOUNTER_PERIOD {
+            out.push(Warning::CoarseTimeStep {
+                dt_s: n.dt_s,
+                encounter_period_s: period_s,
+                steps_per_period,
+                minimum: MIN_STEPS_PER_ENCOUNTER_PERIOD,
+                suggested_dt_s: period_s / MIN_STEPS_PER_ENCOUNTER_PERIOD,
+            });
+        }
+        // Uniform strips: spacing L/N (strip width, MODEL.md "Uniform strips").
+        let spacing_m = case.hull.length_m / n.sections as f64;
+        let per_wavelength = w.length_m / spacing_m;
+        if per_wavelength < MIN_STATIONS_PER_WAVELENGTH {
+            out.push(Warning::CoarseSections {
+                sections: n.sections,
+                spacing_m,
+                wavelength_m: w.length_m,
+                stations_per_wavelength: per_wavelength,
+                minimum: MIN_STATIONS_PER_WAVELENGTH,
+                suggested_sections: (MIN_STATIONS_PER_WAVELENGTH * case.hull.length_m / w.length_m)
+                    .ceil() as usize,
+            });
+        }
+    }
+    let v_over_sqrt_l = case.v_over_sqrt_l();
+    if v_over_sqrt_l < MIN_PLANING_V_OVER_SQRT_L {
+        out.push(Warning::SpeedBelowPlaning {
+            speed_m_s: case.speed_m_s,
+            v_over_sqrt_l,
+            beam_froude: case.beam_froude(),
+            minimum: MIN_PLANING_V_OVER_SQRT_L,
+        });
+    }
+    out
+}
+
+/// The porpoising of a calm run from the equilibrium at `trim_rad`, if its verdict is unstable.
+pub fn check_stability(stability: &Stability, trim_rad: f64) -> Option<Porpoising> {
+    (!stability.stable).then(|| Porpoising {
+        trim_deg: trim_rad.to_degrees(),
+        pitch_double_amplitude_deg: stability.pitch_double_amplitude_rad.to_degrees(),
+        heave_double_amplitude_m: stability.heave_double_amplitude_m,
+        threshold_deg: stability.threshold_rad.to_degrees(),
+        period_s: stability.period_s,
+    })
+}
+
+/// Every warning about a finished run: the case's, then the calm run's stability.
+pub fn check_run(result: &RunResult) -> Vec<Warning> {
+    let mut out = check_case(&result.case);
+    let trim_rad = result.equilibrium.trim_deg.to_radians();
+    out.extend(check_stability(&result.stability, trim_rad).map(Warning::Porpoising));
+    out
+}
+
+/// The error for a porpoising calm run where a steady running attitude is required (an
+/// equilibrium study, `planing run --require-steady`).
+pub fn require_steady(stability: &Stability, trim_rad: f64) -> Result<(), NotSteady> {
+    match check_stability(stability, trim_rad) {
+        Some(p) => Err(NotSteady(p)),
+        None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::equilibrium::Attitude;
+    use crate::io::presets;
+
+    fn case_b(dt_s: f64, sections: usize, wave: Option<(f64, f64)>, v: f64) -> Case {
+        let mut f = presets::preset("fridsma-b").unwrap();
+        f.numerics.dt_s = dt_s;
+        f.numerics.sections = sections;
+        f.wave = wave.map(|(h, l)| presets::regular_wave(h, l));
+        f.speed.v_over_sqrt_l = Some(v);
+        f.resolve().unwrap()
+    }
+
+    #[test]
+    fn a_fine_case_has_no_warnings() {
+        // Preset B at λ/L = 3: T_e ≈ 0.42 s, 420 steps per period at dt = 1 ms; 100 stations
+        // put 300 on a wavelength; V/√L 6 is planing.
+        assert!(check_case(&case_b(0.001, 100, Some((0.111, 3.0)), 6.0)).is_empty());
+    }
+
+    #[test]
+    fn coarse_step_is_reported_with_its_numbers() {
+        // T_e = 2π/(ω + kU) from the wave itself; dt = T_e/25 gives 25 steps per period.
+        let c = case_b(0.001, 100, Some((0.111, 3.0)), 6.0);
+        let period = c.wave.regular().unwrap().encounter_period_s(c.speed_m_s);
+        let w = check_case(&case_b(period / 25.0, 100, Some((0.111, 3.0)), 6.0));
+        match w.as_slice() {
+            [
+                Warning::CoarseTimeStep {
+                    steps_per_period,
+                    suggested_dt_s,
+                    ..
+                },
+            ] => {
+                assert!((steps_per_period - 25.0).abs() < 1e-9);
+                assert!((suggested_dt_s - period / 50.0).abs() < 1e-15);
+            }
+            other => panic!("expected one coarse-step warning, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn coarse_sections_are_reported_with_their_numbers() {
+        // λ = L: 10 stations give a spacing of L/10 = λ/10, half the 20 needed.
+        let w = check_case(&case_b(0.0005, 10, Some((0.111, 1.0)), 6.0));
+        match w.as_slice() {
+            [
+                Warning::CoarseSections {
+                    stations_per_wavelength,
+                    suggested_sections,
+                    ..
+                },
+            ] => {
+                assert!((stations_per_wavelength - 10.0).abs() < 1e-9);
+                assert_eq!(*suggested_sections, 20);
+            }
+            other => panic!("expected one coarse-sections warning, got {other:?}"),
+        }
+        let shown = w[0].to_string();
+        assert!(
+            shown.contains("10 sections") && shown.contains("≥ 20"),
+            "{shown}"
+        );
+    }
+
+    #[test]
+    fn slow_speed_is_below_the_planing_range() {
+        let w = check_case(&case_b(0.001, 100, None, 2.0));
+        assert!(
+            matches!(w.as_slice(), [Warning::SpeedBelowPlaning { v_over_sqrt_l, .. }] if (v_over_sqrt_l - 2.0).abs() < 1e-12),
+            "{w:?}"
+        );
+        assert!(check_case(&case_b(0.001, 100, None, 3.1)).is_empty());
+    }
+
+    #[test]
+    fn porpoising_is_a_warning_and_an_error_where_steadiness_is_required() {
+        let stab = |stable| Stability {
+            stable,
+            pitch_double_amplitude_rad: 2f64.to_radians(),
+            heave_double_amplitude_m: 0.01,
+            period_s: Some(0.5),
+            settled: Attitude {
+                heave_m: 0.0,
+                trim_rad: 0.07,
+            },
+            threshold_rad: 0.1f64.to_radians(),
+            duration_s: 20.0,
+        };
+        assert!(require_steady(&stab(true), 0.07).is_ok());
+        let e = require_steady(&stab(false), 4f64.to_radians()).unwrap_err();
+        let shown = e.to_string();
+        for part in ["2.000°", "0.100°", "period 0.500 s", "trim 4.000°"] {
+            assert!(shown.contains(part), "{part} missing from: {shown}");
+        }
+        let d = Diagnostic::from(Warning::Porpoising(e.0));
+        let json = serde_json::to_value(&d).unwrap();
+        assert_eq!(json["kind"], "porpoising");
+        assert_eq!(json["message"], d.message);
+        assert_eq!(json["threshold_deg"], 0.1f64.to_radians().to_degrees());
+    }
+}
