@@ -27,9 +27,14 @@
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`analysis`] | peaks, statistics, steady state, RMSE |
 //! | [`diagnostics`] | warnings for numerics or regimes that cannot work; steadiness required |
+//! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`io`] | case files, presets, output files, plots |
+//! | [`reference`] | embedded reference data (Fridsma 1969, Zarnick 1978) with provenance |
+//! | [`rao`] | regular-wave sweeps over λ/L and H/B (RAOs, phases, accelerations) |
+//! | [`validate`] | the validation report: calm water and regular waves against data |
 
 pub mod analysis;
+pub mod calm;
 pub mod diagnostics;
 pub mod dynamics;
 pub mod envelope;
@@ -38,6 +43,8 @@ pub mod hull;
 pub mod integrate;
 pub mod io;
 pub mod model;
+pub mod rao;
+pub mod reference;
 pub mod roots;
 pub mod run;
 pub mod savitsky;
@@ -45,5 +52,6 @@ pub mod simulate;
 pub mod strip;
 pub mod sweep;
 pub mod units;
+pub mod validate;
 pub mod water;
 pub mod waves;

@@ -182,6 +182,8 @@ const KEYS: &[&str] = &[
     "sections",
     "output_interval_s",
     "ramp_periods",
+    "steady_cycles",
+    "steady_tolerance",
     "added_mass_coefficient",
     "crossflow_drag_coefficient",
     "crossflow_sign",
@@ -371,7 +373,7 @@ fn edited_example_files_are_parsed_or_rejected_clearly() {
 fn structurally_valid_files_with_arbitrary_numbers_resolve_or_name_a_field() {
     // Each number is the preset's own value (index-matched below) most of the time, so that
     // checks late in validation are reached too.
-    let numbers = prop::collection::vec(prop::option::weighted(0.15, wild_f64()), 22);
+    let numbers = prop::collection::vec(prop::option::weighted(0.15, wild_f64()), 23);
     let strategy = (
         numbers,
         any::<bool>(),
@@ -387,9 +389,9 @@ fn structurally_valid_files_with_arbitrary_numbers_resolve_or_name_a_field() {
         4,
         strategy,
         |(drawn, by_mass, with_duration, sections, name)| {
-            const BASE: [f64; 22] = [
+            const BASE: [f64; 23] = [
                 1.15, 0.23, 20.0, 0.44, 0.06, 0.29235, 0.0074, 6.0, 999.1, 1.1386e-6, 9.80665,
-                0.111, 3.0, -1.0, 0.002, 0.01, 3.0, 5.0, 1.0, 1.33, 0.5, 0.0,
+                0.111, 3.0, -1.0, 0.002, 0.01, 3.0, 5.0, 1.0, 1.33, 0.5, 0.0, 0.005,
             ];
             let v: Vec<f64> = drawn
                 .iter()
@@ -419,6 +421,8 @@ fn structurally_valid_files_with_arbitrary_numbers_resolve_or_name_a_field() {
             (n.dt_s, n.output_interval_s, n.ramp_periods) = (v[14], v[15], v[16]);
             n.duration_s = with_duration.then_some(v[17]);
             n.sections = *sections;
+            n.steady_tolerance = v[22];
+            n.steady_cycles = *sections % 7;
             let m = &mut f.model;
             m.added_mass_coefficient = AddedMassCoefficient::Constant(v[18]);
             m.crossflow_drag_coefficient = v[19];
@@ -564,6 +568,12 @@ const FIELDS: &[Field] = &[
         set: |f, v| f.numerics.ramp_periods = v,
         own_range: nonneg,
         related: &["numerics.dt_s"],
+    },
+    Field {
+        name: "numerics.steady_tolerance",
+        set: |f, v| f.numerics.steady_tolerance = v,
+        own_range: pos,
+        related: &[],
     },
     Field {
         name: "model.added_mass_coefficient",

@@ -7,7 +7,8 @@
 //! that the march took exactly duration/dt steps at the scheme's cost per step.
 //!
 //! Numerics are coarse (30 stations, Froude-scaled steps of 3 ms on a 1.15 m hull, at least
-//! 60 steps per encounter period, 12 response periods) because the test asks whether a run
+//! 60 steps per encounter period, at most 12 response periods with the default steady-state
+//! stop) because the test asks whether a run
 //! ends well, not how accurate it is; the outcome classes are printed as a tally:
 //! `cargo test --release --test issue_7_random_cases -- --nocapture`
 //! (`PLANING_RANDOM_CASES=N` for more cases than CI's 96, `PLANING_RANDOM_SEED` for others).
@@ -18,7 +19,7 @@ use planing::integrate::Scheme;
 use planing::io::case::{CaseFile, HullSpec, NumericsSpec, SpeedSpec};
 use planing::io::presets;
 use planing::model::ModelOptions;
-use planing::run::{RunError, RunResult, run_case};
+use planing::run::{ResponseError, RunError, RunResult, run_case};
 use planing::simulate::MarchError;
 use planing::water::Water;
 use proptest::prelude::*;
@@ -113,6 +114,8 @@ fn case_file(d: &Draw) -> CaseFile {
             sections: SECTIONS,
             output_interval_s: 10.0 * dt,
             ramp_periods: 3.0,
+            // Steady-state stop as users get it by default.
+            ..NumericsSpec::default()
         },
         model: ModelOptions::default(),
     };
@@ -150,7 +153,10 @@ fn error_class(e: &RunError) -> String {
         RunError::Rest(_) => "error: no rest attitude".into(),
         RunError::March(m) => format!("error: march {}", march(m)),
         RunError::Analysis(_) => "error: response analysis".into(),
-        RunError::TooShort { .. } => "error: too short".into(),
+        RunError::Response { source, .. } => match source {
+            ResponseError::TooFewCycles { .. } => "error: too few response cycles".into(),
+            ResponseError::Analysis(_) => "error: response analysis".into(),
+        },
         RunError::OutOfEnvelope(o) => format!("error: outside envelope, {}", o.quantity),
     }
 }
@@ -221,14 +227,16 @@ fn check_completed(r: &RunResult) -> Result<String, String> {
             }
         }
     }
-    // Bounded work: exactly duration/dt steps, at most the scheme's evaluations per step plus
-    // PCA's RK4 start-up (3 steps at 4 evaluations).
+    // Bounded work: at most duration/dt steps (fewer when the response turns steady first; all
+    // of them in calm water), at most the scheme's evaluations per step plus PCA's RK4
+    // start-up (3 steps at 4 evaluations).
     let n = &r.case.numerics;
     let steps = (n.duration_s / n.dt_s).round() as u64;
     let per_step = u64::from(n.integrator.rhs_evaluations_per_step());
-    if r.march.steps != steps || r.march.rhs_evaluations > steps * per_step + 12 {
+    let calm_short = r.response.is_none() && r.march.steps != steps;
+    if r.march.steps > steps || calm_short || r.march.rhs_evaluations > steps * per_step + 12 {
         bad.push(format!(
-            "work not bounded by settings: {} steps (expected {steps}), {} evaluations",
+            "work not bounded by settings: {} steps (at most {steps}), {} evaluations",
             r.march.steps, r.march.rhs_evaluations
         ));
     }

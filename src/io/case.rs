@@ -23,6 +23,11 @@ pub const MAX_SECTIONS: usize = 10_000;
 /// signals are kept for the analysis (six f64 each), so this bounds a run's memory to about
 /// 0.5 GB and its wall time by its own settings, whatever the case file says.
 pub const MAX_STEPS: f64 = 1.0e7;
+/// Default maximum duration in waves with steady-state detection on, in encounter periods after
+/// the ramp: the run normally stops much earlier, once steady.
+pub const MAX_STEADY_PERIODS: f64 = 100.0;
+/// Default duration in waves with steady-state detection off, in encounter periods after the ramp.
+pub const FIXED_RUN_PERIODS: f64 = 20.0;
 
 /// A bad case: reading, parsing or a value out of range.
 #[derive(Debug, thiserror::Error)]
@@ -124,6 +129,12 @@ pub struct NumericsSpec {
     pub output_interval_s: f64,
     /// Encounter periods over which the wave amplitude ramps in (default 3).
     pub ramp_periods: f64,
+    /// Steady-state stop in waves: the run ends once K = `steady_cycles` consecutive encounter
+    /// cycles each change heave and pitch double amplitude and CG and bow upward peak by less
+    /// than `steady_tolerance` from the cycle before (default 5; 0 runs the whole duration).
+    pub steady_cycles: usize,
+    /// Relative tolerance of the steady-state test (default 0.005 = 0.5 %).
+    pub steady_tolerance: f64,
 }
 
 impl Default for NumericsSpec {
@@ -135,6 +146,8 @@ impl Default for NumericsSpec {
             sections: 100,
             output_interval_s: 0.01,
             ramp_periods: 3.0,
+            steady_cycles: 5,
+            steady_tolerance: 0.005,
         }
     }
 }
@@ -171,6 +184,9 @@ pub struct Numerics {
     pub ramp_periods: f64,
     /// Ramp duration, `ramp_periods × T_e` (s); 0 in calm water.
     pub ramp_s: f64,
+    /// Steady-state stop: K cycles (0 = off) and relative tolerance.
+    pub steady_cycles: usize,
+    pub steady_tolerance: f64,
 }
 
 /// A validated case in SI units and radians, ready to run.
@@ -405,11 +421,18 @@ impl CaseFile {
 
         let n = &self.numerics;
         positive("numerics.dt_s", n.dt_s)?;
-        if !(MIN_SECTIONS..=MAX_SECTIONS).contains(&n.sections) {
+        if n.sections < MIN_SECTIONS {
             return Err(CaseError::invalid(
                 "numerics.sections",
                 n.sections,
-                format!("between {MIN_SECTIONS} and {MAX_SECTIONS}"),
+                format!("at least {MIN_SECTIONS}"),
+            ));
+        }
+        if n.sections > MAX_SECTIONS {
+            return Err(CaseError::invalid(
+                "numerics.sections",
+                n.sections,
+                format!("at most {MAX_SECTIONS} (memory and time grow with every station)"),
             ));
         }
         positive("numerics.output_interval_s", n.output_interval_s)?;
@@ -429,9 +452,15 @@ impl CaseFile {
                 format!("a number whose ramp, ramp_periods × T_e, is finite (got {ramp_s} s)"),
             ));
         }
+        positive("numerics.steady_tolerance", n.steady_tolerance)?;
+        let run_periods = if n.steady_cycles > 0 {
+            MAX_STEADY_PERIODS
+        } else {
+            FIXED_RUN_PERIODS
+        };
         let duration_s = match n.duration_s {
             Some(d) => positive("numerics.duration_s", d)?,
-            None => period_s.map_or(10.0, |p| (ramp_s + 20.0 * p).max(10.0)),
+            None => period_s.map_or(10.0, |p| (ramp_s + run_periods * p).max(10.0)),
         };
         if n.dt_s > duration_s {
             return Err(CaseError::invalid(
@@ -483,6 +512,8 @@ impl CaseFile {
                 output_interval_s: output_every_steps as f64 * n.dt_s,
                 ramp_periods: n.ramp_periods,
                 ramp_s,
+                steady_cycles: n.steady_cycles,
+                steady_tolerance: n.steady_tolerance,
             },
             model: *m,
         })

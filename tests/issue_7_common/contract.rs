@@ -44,6 +44,7 @@ pub const KNOWN_FIELDS: &[&str] = &[
     "numerics.sections",
     "numerics.output_interval_s",
     "numerics.ramp_periods",
+    "numerics.steady_tolerance",
     "model.added_mass_coefficient",
     "model.crossflow_drag_coefficient",
     "model.buoyancy_factor",
@@ -192,6 +193,7 @@ pub fn check_case(c: &Case) -> Result<(), String> {
         "sections in range",
     );
     need(n.output_every_steps >= 1, "output every ≥ 1 step");
+    need(positive(n.steady_tolerance), "steady tolerance > 0");
     need(
         n.ramp_s.is_finite() && n.ramp_s >= 0.0,
         "finite ramp duration",
