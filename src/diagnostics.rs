@@ -26,8 +26,9 @@ pub const MIN_STEPS_PER_ENCOUNTER_PERIOD: f64 = 50.0;
 pub const MIN_STATIONS_PER_WAVELENGTH: f64 = 20.0;
 /// Lowest V/√L (knots/√feet) of the planing range: MODEL.md validates calm water from V/√L 4
 /// to 6 and says the model is not valid in the displacement range, V/√L ≈ 2 (it omits
-/// wave-making resistance; a_bf = 0.5 is the planing-speed buoyancy). 3 lies between.
-pub const MIN_PLANING_V_OVER_SQRT_L: f64 = 3.0;
+/// wave-making resistance; a_bf = 0.5 is the planing-speed buoyancy). 3 lies between; the
+/// calm sweep warns below the same value.
+pub const MIN_PLANING_V_OVER_SQRT_L: f64 = crate::calm::speeds::PLANING_MIN_V_OVER_SQRT_L;
 
 /// A calm run that porpoises: the numbers of its limit cycle.
 #[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]

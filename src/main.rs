@@ -7,7 +7,7 @@ use clap::Parser;
 use cli::{Cli, Command};
 use planing::io::case::CaseError;
 use planing::io::presets;
-use planing::sweep::SweepError;
+use planing::sweep::interrupt;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -25,11 +25,9 @@ fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             if e.downcast_ref::<CaseError>().is_some() {
                 ExitCode::from(2)
-            } else if matches!(
-                e.downcast_ref::<SweepError>(),
-                Some(SweepError::Interrupted { .. })
-            ) {
-                // 128 + SIGINT, as a shell reports a process stopped by Ctrl-C.
+            } else if interrupt::requested() {
+                // A sweep stopped by SIGINT/SIGTERM (its error says how to resume): 128 + SIGINT,
+                // as a shell reports a process stopped by Ctrl-C.
                 ExitCode::from(130)
             } else {
                 ExitCode::from(1)

@@ -68,6 +68,9 @@ pub struct RaoRow {
     pub pitch_maxima_std: f64,
     /// Simulated time when the run stopped, and its wall time (s).
     pub stop_time_s: f64,
+    /// Not written (to rao.csv or the journal): a result file must be the same whether the
+    /// sweep ran in one go or was resumed (issue 7), and a wall time never is.
+    #[serde(skip_serializing, default)]
     pub wall_time_s: f64,
     /// Why the run failed; empty when it did not.
     pub error: String,
