@@ -4,13 +4,14 @@
 //!
 //! Before a run, [`check_case`] looks at the resolved case: a time step too coarse for the
 //! encounter period, stations too far apart for the wavelength, a speed below the planing range.
-//! After it, [`check_stability`] reports a calm run that porpoises; [`check_run`] gives both.
+//! After it, [`check_stability`] reports a calm run that does not settle (porpoises, is
+//! unsettled or diverged); [`check_run`] gives both.
 //! `planing run` prints them to stderr and writes them to `summary.json` (`warnings`). A hull
 //! that leaves the water is an error of the march itself
 //! ([`crate::simulate::MarchError::LeftWater`], with the time and state); a porpoising calm run
 //! is an error only where a steady attitude is required ([`require_steady`]).
 
-use crate::equilibrium::Stability;
+use crate::equilibrium::{PorpoisingReport, PorpoisingSettings, Verdict};
 use crate::io::case::Case;
 use crate::run::RunResult;
 use crate::waves::Wave;
@@ -30,24 +31,44 @@ pub const MIN_STATIONS_PER_WAVELENGTH: f64 = 20.0;
 /// calm sweep warns below the same value.
 pub const MIN_PLANING_V_OVER_SQRT_L: f64 = crate::calm::speeds::PLANING_MIN_V_OVER_SQRT_L;
 
-/// A calm run that porpoises: the numbers of its limit cycle.
+/// A calm run that does not settle: its verdict and the numbers of its oscillation.
 #[derive(Clone, Debug, PartialEq, Serialize, thiserror::Error)]
 #[error(
-    "the calm run porpoises: pitch double amplitude {pitch_double_amplitude_deg:.3}° above the {threshold_deg:.3}° threshold (heave double amplitude {heave_double_amplitude_m:.4} m{}), so trim {trim_deg:.3}° is an unstable equilibrium, not a steady running attitude",
-    period_text(.period_s)
+    "the calm run {}: pitch double amplitude {pitch_double_amplitude_deg:.3}° above the {threshold_deg:.3}° threshold (heave double amplitude {heave_double_amplitude_m:.4} m{}{}), so trim {trim_deg:.3}° is not a steady running attitude",
+    verdict_text(.verdict),
+    period_text(.period_s),
+    divergence_text(.divergence)
 )]
 pub struct Porpoising {
-    /// The solved (unstable) equilibrium trim (deg).
+    /// Porpoises, unsettled (too few cycles to judge) or diverged.
+    pub verdict: Verdict,
+    /// The trim the run reports (deg).
     pub trim_deg: f64,
+    /// Infinite (null in JSON) when the calm march diverged.
     pub pitch_double_amplitude_deg: f64,
     pub heave_double_amplitude_m: f64,
     pub threshold_deg: f64,
-    /// Period of the limit cycle (s), when at least two cycles were seen.
+    /// Period of the oscillation (s), when enough cycles were seen.
     pub period_s: Option<f64>,
+    /// How the calm march blew up, when it did.
+    pub divergence: Option<String>,
+}
+
+fn verdict_text(v: &Verdict) -> &'static str {
+    match v {
+        Verdict::Porpoises => "porpoises",
+        Verdict::Unsettled => "has not settled (too few cycles to judge)",
+        Verdict::Diverged => "diverged",
+        Verdict::Settles => "settles",
+    }
 }
 
 fn period_text(p: &Option<f64>) -> String {
     p.map(|p| format!(", period {p:.3} s")).unwrap_or_default()
+}
+
+fn divergence_text(d: &Option<String>) -> String {
+    d.as_ref().map(|d| format!("; {d}")).unwrap_or_default()
 }
 
 /// A warning: the run goes on, but its result may not mean what it seems.
@@ -153,29 +174,40 @@ pub fn check_case(case: &Case) -> Vec<Warning> {
     out
 }
 
-/// The porpoising of a calm run from the equilibrium at `trim_rad`, if its verdict is unstable.
-pub fn check_stability(stability: &Stability, trim_rad: f64) -> Option<Porpoising> {
-    (!stability.stable).then(|| Porpoising {
+/// The verdict of a calm run reported at `trim_rad`, judged with `settings`, when it does not
+/// settle.
+pub fn check_stability(
+    report: &PorpoisingReport,
+    trim_rad: f64,
+    settings: &PorpoisingSettings,
+) -> Option<Porpoising> {
+    (report.verdict != Verdict::Settles).then(|| Porpoising {
+        verdict: report.verdict,
         trim_deg: trim_rad.to_degrees(),
-        pitch_double_amplitude_deg: stability.pitch_double_amplitude_rad.to_degrees(),
-        heave_double_amplitude_m: stability.heave_double_amplitude_m,
-        threshold_deg: stability.threshold_rad.to_degrees(),
-        period_s: stability.period_s,
+        pitch_double_amplitude_deg: report.pitch_double_amplitude_rad.to_degrees(),
+        heave_double_amplitude_m: report.heave_double_amplitude_m,
+        threshold_deg: settings.threshold_rad.to_degrees(),
+        period_s: report.period_s,
+        divergence: report.divergence.clone(),
     })
 }
 
-/// Every warning about a finished run: the case's, then the calm run's stability.
+/// Every warning about a finished run: the case's, then its calm run's verdict (judged, as
+/// [`crate::run::calm_condition`] does, with the default [`PorpoisingSettings`]).
 pub fn check_run(result: &RunResult) -> Vec<Warning> {
     let mut out = check_case(&result.case);
     let trim_rad = result.equilibrium.trim_deg.to_radians();
-    out.extend(check_stability(&result.stability, trim_rad).map(Warning::Porpoising));
+    out.extend(
+        check_stability(&result.stability, trim_rad, &PorpoisingSettings::default())
+            .map(Warning::Porpoising),
+    );
     out
 }
 
-/// The error for a porpoising calm run where a steady running attitude is required (an
-/// equilibrium study, `planing run --require-steady`).
-pub fn require_steady(stability: &Stability, trim_rad: f64) -> Result<(), NotSteady> {
-    match check_stability(stability, trim_rad) {
+/// The error for a calm run that does not settle where a steady running attitude is required
+/// (an equilibrium study, `planing run --require-steady`).
+pub fn require_steady(report: &PorpoisingReport, trim_rad: f64) -> Result<(), NotSteady> {
+    match check_stability(report, trim_rad, &PorpoisingSettings::default()) {
         Some(p) => Err(NotSteady(p)),
         None => Ok(()),
     }
@@ -184,7 +216,6 @@ pub fn require_steady(stability: &Stability, trim_rad: f64) -> Result<(), NotSte
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::equilibrium::Attitude;
     use crate::io::presets;
 
     fn case_b(dt_s: f64, sections: usize, wave: Option<(f64, f64)>, v: f64) -> Case {
@@ -260,27 +291,34 @@ mod tests {
 
     #[test]
     fn porpoising_is_a_warning_and_an_error_where_steadiness_is_required() {
-        let stab = |stable| Stability {
-            stable,
+        let report = |verdict| PorpoisingReport {
+            verdict,
             pitch_double_amplitude_rad: 2f64.to_radians(),
             heave_double_amplitude_m: 0.01,
             period_s: Some(0.5),
-            settled: Attitude {
-                heave_m: 0.0,
-                trim_rad: 0.07,
-            },
-            threshold_rad: 0.1f64.to_radians(),
-            duration_s: 20.0,
+            cycles_found: 20,
+            growth_ratio: Some(1.0),
+            mean_pitch_rad: 0.07,
+            mean_heave_m: 0.0,
+            divergence: None,
         };
-        assert!(require_steady(&stab(true), 0.07).is_ok());
-        let e = require_steady(&stab(false), 4f64.to_radians()).unwrap_err();
+        assert!(require_steady(&report(Verdict::Settles), 0.07).is_ok());
+        assert!(require_steady(&report(Verdict::Unsettled), 0.07).is_err());
+        let e = require_steady(&report(Verdict::Porpoises), 4f64.to_radians()).unwrap_err();
         let shown = e.to_string();
-        for part in ["2.000°", "0.100°", "period 0.500 s", "trim 4.000°"] {
+        for part in [
+            "porpoises",
+            "2.000°",
+            "0.100°",
+            "period 0.500 s",
+            "trim 4.000°",
+        ] {
             assert!(shown.contains(part), "{part} missing from: {shown}");
         }
         let d = Diagnostic::from(Warning::Porpoising(e.0));
         let json = serde_json::to_value(&d).unwrap();
         assert_eq!(json["kind"], "porpoising");
+        assert_eq!(json["verdict"], "porpoises");
         assert_eq!(json["message"], d.message);
         assert_eq!(json["threshold_deg"], 0.1f64.to_radians().to_degrees());
     }

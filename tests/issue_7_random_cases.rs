@@ -14,7 +14,7 @@
 //! (`PLANING_RANDOM_CASES=N` for more cases than CI's 96, `PLANING_RANDOM_SEED` for others).
 
 use planing::diagnostics::{Warning, check_case};
-use planing::equilibrium::EquilibriumError;
+use planing::equilibrium::{EquilibriumError, Verdict};
 use planing::integrate::Scheme;
 use planing::io::case::{CaseFile, HullSpec, NumericsSpec, SpeedSpec};
 use planing::io::presets;
@@ -174,7 +174,15 @@ fn check_completed(r: &RunResult) -> Result<String, String> {
         (e.resistance_over_weight, "R/W"),
         (e.wetted_keel_m, "wetted keel"),
         (e.settled_trim_deg, "settled trim"),
-        (e.pitch_double_amplitude_deg, "calm pitch amplitude"),
+        // A diverged calm march has no amplitude (infinite): its verdict names it.
+        (
+            if e.verdict == Verdict::Diverged {
+                0.0
+            } else {
+                e.pitch_double_amplitude_deg
+            },
+            "calm pitch amplitude",
+        ),
     ] {
         if !v.is_finite() {
             bad.push(format!("{what} = {v}"));
@@ -248,7 +256,12 @@ fn check_completed(r: &RunResult) -> Result<String, String> {
     } else {
         "calm"
     };
-    let calm = if e.stable { "stable" } else { "porpoising" };
+    let calm = match e.verdict {
+        Verdict::Settles => "settles",
+        Verdict::Porpoises => "porpoises",
+        Verdict::Unsettled => "unsettled",
+        Verdict::Diverged => "diverged",
+    };
     Ok(format!("completed: {sea}, calm run {calm}"))
 }
 
@@ -283,7 +296,7 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
                 Warning::CoarseTimeStep { .. } => "coarse time step",
                 Warning::CoarseSections { .. } => "coarse sections",
                 Warning::SpeedBelowPlaning { .. } => "speed below planing",
-                Warning::Porpoising(_) => "porpoising",
+                Warning::Porpoising(_) => "calm run not settled",
             };
             *warnings.lock().unwrap().entry(kind).or_default() += 1;
         }
@@ -291,7 +304,11 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
         let class = match run_case(&case) {
             Ok(r) => {
                 if !r.equilibrium.stable {
-                    *warnings.lock().unwrap().entry("porpoising").or_default() += 1;
+                    *warnings
+                        .lock()
+                        .unwrap()
+                        .entry("calm run not settled")
+                        .or_default() += 1;
                 }
                 check_completed(&r)
                     .map_err(|e| TestCaseError::fail(format!("{e}\n{d:?}\n{case:?}")))?

@@ -2,7 +2,7 @@
 //! runs. Every table is read with `deny_unknown_fields`, so a misspelt key is an error. Degrees
 //! and V/√L exist only here, at the edge; the resolved [`Case`] is SI with radians.
 
-use crate::equilibrium::StabilitySettings;
+use crate::equilibrium::PorpoisingSettings;
 use crate::hull::PrismaticHull;
 use crate::integrate::Scheme;
 use crate::model::{AddedMassCoefficient, ModelOptions};
@@ -470,7 +470,7 @@ impl CaseFile {
             ));
         }
         // The longest march of the run: its own, or the calm stability march.
-        let stability_s = StabilitySettings::new(n.integrator, n.dt_s).duration_s;
+        let stability_s = PorpoisingSettings::default().duration_s;
         let longest_s = duration_s.max(stability_s);
         let march_steps = longest_s / n.dt_s;
         if march_steps.is_nan() || march_steps > MAX_STEPS {
