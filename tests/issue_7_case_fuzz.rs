@@ -546,9 +546,12 @@ const FIELDS: &[Field] = &[
     Field {
         name: "numerics.dt_s",
         set: |f, v| f.numerics.dt_s = v,
-        // At most the base's 10 s duration; at least the step that keeps the 20 s calm
-        // stability march within MAX_STEPS.
-        own_range: |v| (20.0 / MAX_STEPS..=10.0).contains(&v),
+        // At most the base case's duration; at least the step that keeps its longest march
+        // (its own, or the 20 s calm stability march) within MAX_STEPS.
+        own_range: |v| {
+            let d = base_case().resolve().unwrap().numerics.duration_s;
+            (d.max(20.0) / MAX_STEPS..=d).contains(&v)
+        },
         related: &[],
     },
     Field {
@@ -601,6 +604,13 @@ const FIELDS: &[Field] = &[
     },
 ];
 
+/// Preset B in regular waves, λ/L = 3, H/B = 0.111.
+fn base_case() -> CaseFile {
+    let mut f = presets::preset("fridsma-b").unwrap();
+    f.wave = Some(presets::regular_wave(0.111, 3.0));
+    f
+}
+
 /// True when resolve rejects `f` by a rule on a derived quantity ("a value whose … is finite").
 fn overflow_rule(f: &CaseFile) -> bool {
     matches!(f.resolve(), Err(CaseError::Invalid { allowed, .. }) if allowed.contains("whose"))
@@ -617,8 +627,7 @@ fn one_bad_field_is_named_and_one_good_field_is_not_blamed() {
         (0..FIELDS.len(), wild_f64()),
         |(i, v): &(usize, f64)| {
             let field = &FIELDS[*i];
-            let mut f = presets::preset("fridsma-b").unwrap();
-            f.wave = Some(presets::regular_wave(0.111, 3.0));
+            let mut f = base_case();
             (field.set)(&mut f, *v);
             let verdict = check_file(&f)?;
             let named = match f.resolve() {

@@ -285,7 +285,7 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
     });
     let tally = Mutex::new(BTreeMap::<String, usize>::new());
     let warnings = Mutex::new(BTreeMap::<&'static str, usize>::new());
-    let wall = Mutex::new(0.0f64);
+    let wall = Mutex::new((0.0f64, 0.0f64));
     let result = runner.run(&draw(), |d| {
         let file = case_file(&d);
         let case = file
@@ -330,7 +330,10 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
                 format!("{}, {sea}", error_class(&e))
             }
         };
-        *wall.lock().unwrap() += clock.elapsed().as_secs_f64();
+        let took = clock.elapsed().as_secs_f64();
+        let mut w = wall.lock().unwrap();
+        w.0 += took;
+        w.1 = w.1.max(took);
         *tally.lock().unwrap().entry(class).or_default() += 1;
         Ok(())
     });
@@ -343,10 +346,8 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
         "warnings before/after the runs: {:?}",
         warnings.into_inner().unwrap()
     );
-    println!(
-        "total wall time of the runs {:.1} s",
-        wall.into_inner().unwrap()
-    );
+    let (total, longest) = wall.into_inner().unwrap();
+    println!("wall time of the runs: {total:.1} s in all, {longest:.3} s the longest");
     if let Err(e) = result {
         panic!("{e}");
     }
