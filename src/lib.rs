@@ -26,6 +26,7 @@
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`analysis`] | peaks, statistics, steady state, RMSE |
 //! | [`io`] | case files, presets, output files, plots |
+//! | [`verify`] | convergence over sections, time step and integrator; sectional distributions |
 
 pub mod analysis;
 pub mod dynamics;
@@ -41,5 +42,6 @@ pub mod simulate;
 pub mod strip;
 pub mod sweep;
 pub mod units;
+pub mod verify;
 pub mod water;
 pub mod waves;

@@ -9,7 +9,7 @@ use crate::equilibrium::{
 };
 use crate::io::case::Case;
 use crate::model::ModelOptions;
-use crate::simulate::{MarchError, MarchStats, march};
+use crate::simulate::{MarchError, MarchStats, march_with};
 use crate::waves::Wave;
 use serde::Serialize;
 use std::ops::ControlFlow;
@@ -133,28 +133,28 @@ pub struct RunResult {
     pub wall_time_s: f64,
 }
 
-/// The model of a case.
+/// The model of a case, with the case's quadrature.
 pub fn model_of(case: &Case) -> PlaningModel {
-    PlaningModel::new(
+    PlaningModel::with_quadrature(
         case.hull,
         case.water,
         case.speed_m_s,
         case.wave,
         case.model,
-        case.numerics.sections,
+        case.numerics.quadrature,
         case.numerics.ramp_s,
     )
 }
 
 /// The hull floating at rest: hydrostatic options, zero speed.
 pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
-    let rest = PlaningModel::new(
+    let rest = PlaningModel::with_quadrature(
         case.hull,
         case.water,
         0.0,
         Wave::Calm,
         ModelOptions::hydrostatic(),
-        case.numerics.sections,
+        case.numerics.quadrature,
         0.0,
     );
     steady_attitude(&rest)
@@ -229,7 +229,7 @@ pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
     let z_eq = eq.attitude.heave_m;
     let wave = case.wave;
     let ramp_s = n.ramp_s;
-    let (_, stats) = march(&mut model, n.integrator, n.dt_s, 0.0, y0, steps, |s| {
+    let (_, stats) = march_with(&mut model, &n.stepping(), 0.0, y0, steps, |s| {
         let e: &Evaluation = s.evaluation;
         let y = s.state;
         let cg_up = -e.z_ddot_m_s2 / g;

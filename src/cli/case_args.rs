@@ -38,7 +38,7 @@ pub struct CaseArgs {
     /// Number of stations.
     #[arg(long, value_name = "N")]
     pub sections: Option<usize>,
-    /// Integrator: pce, pca, rk4, rkm, rkf.
+    /// Integrator: pce, pca, rk4, rkm, rkf, dopri (adaptive).
     #[arg(long, value_name = "NAME")]
     pub integrator: Option<String>,
     /// Simulated duration (s).
@@ -98,7 +98,7 @@ impl CaseArgs {
             f.numerics.integrator = name.parse::<Scheme>().map_err(|e| CaseError::Invalid {
                 field: "--integrator".into(),
                 value: e.name.clone(),
-                allowed: "pce, pca, rk4, rkm, rkf".into(),
+                allowed: "pce, pca, rk4, rkm, rkf, dopri".into(),
             })?;
         }
         if let Some(d) = self.duration {

@@ -15,7 +15,8 @@ use crate::hull::PrismaticHull;
 use crate::integrate::OdeSystem;
 use crate::model::ModelOptions;
 use crate::strip::{
-    ForceIntegrals, Instant, Quadrature, TransomCorrection, UniformStrips, integrate,
+    ForceIntegrals, GaussPieces, Instant, Quadrature, QuadratureChoice, TransomCorrection,
+    integrate,
 };
 use crate::water::Water;
 use crate::waves::{Wave, ramp};
@@ -77,6 +78,29 @@ impl PlaningModel {
         sections: usize,
         ramp_s: f64,
     ) -> Self {
+        Self::with_quadrature(
+            hull,
+            water,
+            speed_m_s,
+            wave,
+            options,
+            QuadratureChoice::Uniform { sections },
+            ramp_s,
+        )
+    }
+
+    /// A model with the quadrature `choice`: the seed's uniform strips or the piecewise
+    /// Gauss–Legendre rule that locates keel entry and chine wetting ([`GaussPieces`]), whose
+    /// crossing scan is set for `wave`.
+    pub fn with_quadrature(
+        hull: PrismaticHull,
+        water: Water,
+        speed_m_s: f64,
+        wave: Wave,
+        options: ModelOptions,
+        choice: QuadratureChoice,
+        ramp_s: f64,
+    ) -> Self {
         let transom = TransomCorrection::new(
             options.transom_correction,
             hull.transom_x_m(),
@@ -84,12 +108,14 @@ impl PlaningModel {
             speed_m_s,
             water.gravity_m_s2,
         );
-        let quadrature = Quadrature::Uniform(UniformStrips::new(
-            sections,
+        let quadrature = Quadrature::build(
+            choice,
             hull.transom_x_m(),
             hull.bow_x_m(),
+            hull.chine_height_m(),
             &transom,
-        ));
+            scan_intervals(&hull, &wave),
+        );
         Self {
             hull,
             water,
@@ -185,10 +211,14 @@ impl PlaningModel {
         ]
     }
 
-    /// The same model in another sea (the quadrature and its C_tr are kept).
+    /// The same model in another sea (the quadrature and its C_tr are kept; a Gauss rule's
+    /// crossing scan follows the new wave).
     pub fn with_wave(&self, wave: Wave) -> Self {
         Self {
             wave,
+            quadrature: self
+                .quadrature
+                .with_scan_intervals(scan_intervals(&self.hull, &wave)),
             ..self.clone()
         }
     }
@@ -198,6 +228,11 @@ impl PlaningModel {
     pub fn station_acceleration_m_s2(x_m: f64, theta_rad: f64, e: &Evaluation) -> f64 {
         e.z_ddot_m_s2 - x_m * e.theta_ddot_rad_s2 * theta_rad.cos()
     }
+}
+
+/// Crossing-scan intervals of a Gauss rule for `hull` in `wave`.
+fn scan_intervals(hull: &PrismaticHull, wave: &Wave) -> usize {
+    GaussPieces::scan_intervals_for(hull.length_m, wave.regular().map(|w| w.length_m))
 }
 
 impl OdeSystem<4> for PlaningModel {

@@ -374,6 +374,13 @@ impl<const N: usize> AdaptiveStepper<N> {
         Ok(())
     }
 
+    /// `f(t, y)` at the end of the last accepted step, with that `t` (the first-same-as-last
+    /// stage): what a caller needs for Hermite interpolation between accepted steps without
+    /// another evaluation. `None` before the first step.
+    pub fn last_derivative(&self) -> Option<(f64, &[f64; N])> {
+        self.cache_valid.then_some((self.t_cache_s, &self.f_cache))
+    }
+
     /// Counters since creation.
     pub fn stats(&self) -> AdaptiveStats {
         self.stats

@@ -1,5 +1,6 @@
 //! The fixed-step integrator: one of the five schemes chosen at run time.
 
+use super::adaptive::dormand_prince_attempt;
 use super::{OdeSystem, Pca, Pce, Rk4, Rkf, Rkm, Scheme, StepOutcome, StepRule};
 
 /// Fixed-step integrator; holds the multistep history PCA needs.
@@ -13,6 +14,8 @@ pub struct FixedStepper<const N: usize> {
     pca: Pca<N>,
     rhs_evaluations: u64,
     last_error_estimate: Option<f64>,
+    /// Dormand–Prince's last stage `(t, y, f(t, y))`, the next step's first when it continues.
+    dopri_fsal: Option<(f64, [f64; N], [f64; N])>,
 }
 
 impl<const N: usize> FixedStepper<N> {
@@ -23,6 +26,7 @@ impl<const N: usize> FixedStepper<N> {
             pca: Pca::new(),
             rhs_evaluations: 0,
             last_error_estimate: None,
+            dopri_fsal: None,
         }
     }
 
@@ -42,9 +46,37 @@ impl<const N: usize> FixedStepper<N> {
             Scheme::Rk4 => Rk4.advance(sys, t, y, dt),
             Scheme::Rkm => Rkm.advance(sys, t, y, dt),
             Scheme::Rkf => Rkf.advance(sys, t, y, dt),
+            Scheme::Dopri => self.dopri_step(sys, t, y, dt),
         };
         self.rhs_evaluations += u64::from(outcome.rhs_evaluations);
         self.last_error_estimate = outcome.local_error_estimate;
+    }
+
+    /// One fixed Dormand–Prince 5(4) step (5th-order solution propagated, the embedded error
+    /// reported): 6 evaluations when continuing from the last step (first same as last), 7
+    /// otherwise.
+    fn dopri_step<S: OdeSystem<N>>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        y: &mut [f64; N],
+        dt: f64,
+    ) -> StepOutcome {
+        let mut evaluations = 6;
+        let k1 = match self.dopri_fsal {
+            Some((tc, yc, fc)) if tc == t && yc == *y => fc,
+            _ => {
+                evaluations += 1;
+                sys.rhs(t, y)
+            }
+        };
+        let (y5, error, k7) = dormand_prince_attempt(sys, t, y, &k1, dt);
+        *y = y5;
+        self.dopri_fsal = Some((t + dt, y5, k7));
+        StepOutcome {
+            rhs_evaluations: evaluations,
+            local_error_estimate: Some(error.iter().fold(0.0_f64, |m, e| m.max(e.abs()))),
+        }
     }
 
     /// Total right-hand-side evaluations so far.
@@ -53,8 +85,8 @@ impl<const N: usize> FixedStepper<N> {
     }
 
     /// The embedded local error estimate (max-norm, state units) of the last step, for the
-    /// schemes that carry one: RKM (Merson's estimate) and RKF (|ŷ₅ − y₄|). `None` for the
-    /// others and before the first step.
+    /// schemes that carry one: RKM (Merson's estimate), RKF (|ŷ₅ − y₄|) and Dormand–Prince
+    /// (|y₅ − y₄|). `None` for the others and before the first step.
     pub fn local_error_estimate(&self) -> Option<f64> {
         self.last_error_estimate
     }
@@ -68,6 +100,7 @@ impl<const N: usize> FixedStepper<N> {
     /// Forget PCA history (e.g. after a discontinuity); the next PCA step starts with RK4.
     /// Counters are kept.
     pub fn reset(&mut self) {
+        self.dopri_fsal = None;
         StepRule::<N>::reset(&mut self.pca);
     }
 }

@@ -16,7 +16,9 @@
 //! | `rkf` | `rkf.rs` | Runge–Kutta–Fehlberg 4(5), 4th-order solution propagated | 4 | 6 |
 //!
 //! An adaptive Dormand–Prince 5(4) integrator with error control ([`AdaptiveStepper`],
-//! `adaptive.rs`) is the "natural step beyond the seed" MODEL.md names.
+//! `adaptive.rs`) is the "natural step beyond the seed" MODEL.md names; as [`Scheme::Dopri`]
+//! (`dopri`) a time march runs it with error control (`simulate::march_with`), and a
+//! [`FixedStepper`] runs its 5th-order formula at a fixed step (6 f per step, FSAL).
 //!
 //! [`reference`](mod@reference) holds reference problems with closed-form solutions; the tests run every
 //! scheme through every problem and check the observed order of accuracy.

@@ -1,4 +1,5 @@
-//! The names of the five fixed-step schemes, as case files and the command line spell them.
+//! The names of the five fixed-step schemes, and of the adaptive Dormand–Prince pair, as case
+//! files and the command line spell them.
 
 use std::fmt;
 use std::str::FromStr;
@@ -17,10 +18,14 @@ pub enum Scheme {
     Rkm,
     /// Runge–Kutta–Fehlberg 4(5), 4th-order solution.
     Rkf,
+    /// Dormand–Prince 5(4) (not one of the seed's five): a time march runs it with error
+    /// control ([`crate::integrate::AdaptiveStepper`]); where a fixed step is required (the
+    /// [`crate::integrate::FixedStepper`]) it is the 5th-order formula at that step.
+    Dopri,
 }
 
-/// The allowed names, in [`Scheme::ALL`] order, for error messages.
-const ALLOWED_NAMES: &str = "pce, pca, rk4, rkm, rkf";
+/// The allowed names, in [`Scheme::EVERY`] order, for error messages.
+const ALLOWED_NAMES: &str = "pce, pca, rk4, rkm, rkf, dopri";
 
 impl Scheme {
     /// Every scheme, in the order the seed lists them.
@@ -32,6 +37,21 @@ impl Scheme {
         Scheme::Rkf,
     ];
 
+    /// The seed's five and the adaptive pair.
+    pub const EVERY: [Scheme; 6] = [
+        Scheme::Pce,
+        Scheme::Pca,
+        Scheme::Rk4,
+        Scheme::Rkm,
+        Scheme::Rkf,
+        Scheme::Dopri,
+    ];
+
+    /// True for the scheme a time march runs with step-size control.
+    pub fn is_adaptive(self) -> bool {
+        self == Scheme::Dopri
+    }
+
     /// The lowercase name used in case files, on the command line and in output.
     pub fn name(self) -> &'static str {
         match self {
@@ -40,6 +60,7 @@ impl Scheme {
             Scheme::Rk4 => "rk4",
             Scheme::Rkm => "rkm",
             Scheme::Rkf => "rkf",
+            Scheme::Dopri => "dopri",
         }
     }
 
@@ -48,17 +69,20 @@ impl Scheme {
         match self {
             Scheme::Pce => 2,
             Scheme::Pca | Scheme::Rk4 | Scheme::Rkm | Scheme::Rkf => 4,
+            Scheme::Dopri => 5,
         }
     }
 
     /// Right-hand-side evaluations per step in steady operation (PCA after its RK4 start-up;
-    /// see [`crate::integrate::Pca`] for the start-up cost).
+    /// see [`crate::integrate::Pca`] for the start-up cost; Dormand–Prince at a fixed step,
+    /// reusing its last stage as the next step's first, plus one at the start).
     pub fn rhs_evaluations_per_step(self) -> u32 {
         match self {
             Scheme::Pce | Scheme::Pca => 2,
             Scheme::Rk4 => 4,
             Scheme::Rkm => 5,
             Scheme::Rkf => 6,
+            Scheme::Dopri => 6,
         }
     }
 
@@ -72,6 +96,9 @@ impl Scheme {
             Scheme::Rk4 => "classical Runge-Kutta, 4th order, 4 f/step",
             Scheme::Rkm => "Runge-Kutta-Merson, 4th order, 5 f/step",
             Scheme::Rkf => "Runge-Kutta-Fehlberg 4(5), 4th-order solution, 6 f/step",
+            Scheme::Dopri => {
+                "Dormand-Prince 5(4), adaptive step with error control (rtol, atol), 6 f/attempt"
+            }
         }
     }
 }
@@ -82,7 +109,7 @@ impl fmt::Display for Scheme {
     }
 }
 
-/// A scheme name that is not one of [`Scheme::ALL`].
+/// A scheme name that is not one of [`Scheme::EVERY`].
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("unknown integrator \"{name}\": allowed {allowed}", allowed = ALLOWED_NAMES)]
 pub struct UnknownScheme {
@@ -95,7 +122,7 @@ impl FromStr for Scheme {
 
     /// Parse a scheme name; ASCII case is ignored (`"RK4"` is `rk4`).
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Scheme::ALL
+        Scheme::EVERY
             .into_iter()
             .find(|scheme| scheme.name().eq_ignore_ascii_case(s))
             .ok_or_else(|| UnknownScheme { name: s.to_owned() })
@@ -108,7 +135,7 @@ mod tests {
 
     #[test]
     fn every_name_round_trips_through_from_str_display_and_serde() {
-        for scheme in Scheme::ALL {
+        for scheme in Scheme::EVERY {
             assert_eq!(scheme.name().parse::<Scheme>().unwrap(), scheme);
             assert_eq!(scheme.to_string(), scheme.name());
             assert_eq!(
@@ -127,14 +154,15 @@ mod tests {
         assert_eq!(err.name, "rk5");
         assert_eq!(
             err.to_string(),
-            "unknown integrator \"rk5\": allowed pce, pca, rk4, rkm, rkf"
+            "unknown integrator \"rk5\": allowed pce, pca, rk4, rkm, rkf, dopri"
         );
-        let listed: Vec<&str> = Scheme::ALL.iter().map(|s| s.name()).collect();
+        let listed: Vec<&str> = Scheme::EVERY.iter().map(|s| s.name()).collect();
         assert_eq!(
             ALLOWED_NAMES,
             listed.join(", "),
-            "message stays in step with ALL"
+            "message stays in step with EVERY"
         );
+        assert_eq!(Scheme::EVERY[..5], Scheme::ALL, "EVERY is the seed's five, then dopri");
     }
 
     #[test]

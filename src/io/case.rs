@@ -3,8 +3,11 @@
 //! and V/√L exist only here, at the edge; the resolved [`Case`] is SI with radians.
 
 use crate::hull::PrismaticHull;
-use crate::integrate::Scheme;
+use crate::integrate::{AdaptiveSettings, Scheme};
 use crate::model::{AddedMassCoefficient, ModelOptions};
+use crate::simulate::Stepping;
+use crate::strip::QuadratureChoice;
+use crate::strip::gauss_legendre::MAX_NODES;
 use crate::units;
 use crate::water::Water;
 use crate::waves::{RegularWave, Wave};
@@ -99,13 +102,47 @@ pub struct WaveSpec {
     pub length_over_hull: Option<f64>,
 }
 
+/// `[numerics] quadrature`: how the sectional forces are integrated along the keel.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum QuadratureKind {
+    /// The seed's uniform strips (`sections` stations). Default.
+    #[default]
+    Uniform,
+    /// Keel entry and chine wetting located per instant, Gauss–Legendre on each smooth piece
+    /// (`nodes_per_piece` nodes each).
+    Gauss,
+}
+
+/// Default Gauss–Legendre nodes per smooth piece: total force within 10⁻⁸ of converged at
+/// the presets' calm attitudes and within 10⁻⁶ in steep waves (see tests/issue_5_*).
+pub const DEFAULT_NODES_PER_PIECE: usize = 10;
+/// Default relative and absolute tolerances of the adaptive integrator (state units: m, rad,
+/// m/s, rad/s).
+pub const DEFAULT_RTOL: f64 = 1e-6;
+pub const DEFAULT_ATOL: f64 = 1e-8;
+
+fn is_uniform(q: &QuadratureKind) -> bool {
+    *q == QuadratureKind::Uniform
+}
+fn is_default_nodes(n: &usize) -> bool {
+    *n == DEFAULT_NODES_PER_PIECE
+}
+fn is_default_rtol(v: &f64) -> bool {
+    *v == DEFAULT_RTOL
+}
+fn is_default_atol(v: &f64) -> bool {
+    *v == DEFAULT_ATOL
+}
+
 /// `[numerics]`, every key optional.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct NumericsSpec {
-    /// `pce`, `pca`, `rk4` (default), `rkm`, `rkf`.
+    /// `pce`, `pca`, `rk4` (default), `rkm`, `rkf`, or `dopri` (adaptive Dormand–Prince 5(4)).
     pub integrator: Scheme,
-    /// Time step (s); default 0.001 (the seed: RK methods converge below 0.002 s).
+    /// Time step (s); default 0.001 (the seed: RK methods converge below 0.002 s). With
+    /// `dopri` the interval at which the history is sampled (and the first step tried).
     pub dt_s: f64,
     /// Simulated time (s); default 10 s calm, or the ramp plus 20 encounter periods in waves.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -116,6 +153,18 @@ pub struct NumericsSpec {
     pub output_interval_s: f64,
     /// Encounter periods over which the wave amplitude ramps in (default 3).
     pub ramp_periods: f64,
+    /// `"uniform"` (default, the seed's strips) or `"gauss"`.
+    #[serde(skip_serializing_if = "is_uniform")]
+    pub quadrature: QuadratureKind,
+    /// Gauss–Legendre nodes per smooth piece with `quadrature = "gauss"` (1 to 64).
+    #[serde(skip_serializing_if = "is_default_nodes")]
+    pub nodes_per_piece: usize,
+    /// Relative tolerance of `dopri` per state component, in [1e-13, 1).
+    #[serde(skip_serializing_if = "is_default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance of `dopri` per state component (m, rad, m/s, rad/s), > 0.
+    #[serde(skip_serializing_if = "is_default_atol")]
+    pub atol: f64,
 }
 
 impl Default for NumericsSpec {
@@ -127,6 +176,10 @@ impl Default for NumericsSpec {
             sections: 100,
             output_interval_s: 0.01,
             ramp_periods: 3.0,
+            quadrature: QuadratureKind::Uniform,
+            nodes_per_piece: DEFAULT_NODES_PER_PIECE,
+            rtol: DEFAULT_RTOL,
+            atol: DEFAULT_ATOL,
         }
     }
 }
@@ -163,6 +216,34 @@ pub struct Numerics {
     pub ramp_periods: f64,
     /// Ramp duration, `ramp_periods × T_e` (s); 0 in calm water.
     pub ramp_s: f64,
+    /// The quadrature along the keel with its resolution.
+    pub quadrature: QuadratureChoice,
+    /// Settings of the adaptive integrator (used when `integrator` is `dopri`).
+    pub adaptive: AdaptiveSettings,
+}
+
+/// Largest step the adaptive integrator may take (s): a tenth of a second keeps several steps
+/// in the shortest encounter periods of a planing model.
+pub const ADAPTIVE_DT_MAX_S: f64 = 0.1;
+/// Smallest step it may ask for before giving up (s).
+pub const ADAPTIVE_DT_MIN_S: f64 = 1e-10;
+
+impl Numerics {
+    /// How the time march advances: the fixed-step scheme at `dt_s`, or `dopri` with error
+    /// control sampled every `dt_s`.
+    pub fn stepping(&self) -> Stepping {
+        if self.integrator.is_adaptive() {
+            Stepping::Adaptive {
+                settings: self.adaptive,
+                sample_dt_s: self.dt_s,
+            }
+        } else {
+            Stepping::Fixed {
+                scheme: self.integrator,
+                dt_s: self.dt_s,
+            }
+        }
+    }
 }
 
 /// A validated case in SI units and radians, ready to run.
@@ -365,6 +446,42 @@ impl CaseFile {
             ));
         }
         let output_every_steps = ((n.output_interval_s / n.dt_s).round() as u64).max(1);
+        let quadrature = match n.quadrature {
+            QuadratureKind::Uniform => QuadratureChoice::Uniform {
+                sections: n.sections,
+            },
+            QuadratureKind::Gauss => {
+                if !(1..=MAX_NODES).contains(&n.nodes_per_piece) {
+                    return Err(CaseError::invalid(
+                        "numerics.nodes_per_piece",
+                        n.nodes_per_piece,
+                        format!("1 to {MAX_NODES}"),
+                    ));
+                }
+                QuadratureChoice::Gauss {
+                    nodes_per_piece: n.nodes_per_piece,
+                }
+            }
+        };
+        let adaptive = AdaptiveSettings {
+            rtol: n.rtol,
+            atol: n.atol,
+            dt_initial_s: n.dt_s.clamp(ADAPTIVE_DT_MIN_S, ADAPTIVE_DT_MAX_S),
+            dt_min_s: ADAPTIVE_DT_MIN_S,
+            dt_max_s: ADAPTIVE_DT_MAX_S,
+        };
+        if let Err(crate::integrate::AdaptiveError::InvalidSetting {
+            field,
+            value,
+            allowed,
+        }) = adaptive.validate()
+        {
+            return Err(CaseError::invalid(
+                &format!("numerics.{field}"),
+                value,
+                allowed,
+            ));
+        }
 
         let m = &self.model;
         if let AddedMassCoefficient::Constant(c) = m.added_mass_coefficient {
@@ -392,6 +509,8 @@ impl CaseFile {
                 output_interval_s: output_every_steps as f64 * n.dt_s,
                 ramp_periods: n.ramp_periods,
                 ramp_s,
+                quadrature,
+                adaptive,
             },
             model: *m,
         })

@@ -19,6 +19,8 @@ pub struct RunSummary {
     pub response: Option<Response>,
     pub wall_time_s: f64,
     pub steps: u64,
+    /// Step attempts rejected by the adaptive error test (0 for fixed steps).
+    pub rejected_steps: u64,
     /// Right-hand-side evaluations by the integrator.
     pub rhs_evaluations: u64,
     /// Extra evaluations at each step for the history and the analysis.
@@ -41,6 +43,7 @@ impl RunSummary {
             response: result.response,
             wall_time_s: result.wall_time_s,
             steps: result.march.steps,
+            rejected_steps: result.march.rejected_steps,
             rhs_evaluations: result.march.rhs_evaluations,
             diagnostic_evaluations: result.march.diagnostic_evaluations,
             station_evaluations_per_s: (evals as f64 * result.case.numerics.sections as f64)

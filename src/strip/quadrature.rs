@@ -2,7 +2,9 @@
 //! wetted length, so that a better rule can replace the seed's uniform strips without touching
 //! the force code. A rule visits nodes `(x', weight, C_tr)`; the integrand is the caller's.
 
+use super::pieces::GaussPieces;
 use super::transom::TransomCorrection;
+use serde::{Deserialize, Serialize};
 
 /// The seed's method: the keel length cut into N equal strips, each represented by its midpoint
 /// (a midpoint rule, first order where the integrand jumps, as it does at chine wetting).
@@ -50,15 +52,83 @@ impl UniformStrips {
 pub enum Quadrature {
     /// The seed's uniform strips.
     Uniform(UniformStrips),
+    /// Keel entry and chine wetting located per instant, Gauss–Legendre on each smooth piece.
+    Gauss(GaussPieces),
+}
+
+/// Which quadrature a run uses, with its resolution: what a case file selects
+/// (`[numerics] quadrature`, `sections`, `nodes_per_piece`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase", tag = "kind")]
+pub enum QuadratureChoice {
+    /// The seed's uniform strips, `sections` stations.
+    Uniform { sections: usize },
+    /// [`GaussPieces`] with `nodes_per_piece` Gauss–Legendre nodes on each smooth piece.
+    Gauss { nodes_per_piece: usize },
+}
+
+impl QuadratureChoice {
+    /// The resolution parameter: stations for uniform strips, nodes per piece for Gauss.
+    pub fn resolution(&self) -> usize {
+        match *self {
+            QuadratureChoice::Uniform { sections } => sections,
+            QuadratureChoice::Gauss { nodes_per_piece } => nodes_per_piece,
+        }
+    }
+
+    /// `"uniform"` or `"gauss"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            QuadratureChoice::Uniform { .. } => "uniform",
+            QuadratureChoice::Gauss { .. } => "gauss",
+        }
+    }
 }
 
 impl Quadrature {
-    /// Visit every node with its weight (m) and transom factor. `_immersion_at` gives h(x') at
+    /// The rule `choice` between the transom `transom_x_m` and the bow `bow_x_m` of a hull with
+    /// chine height `chine_height_m` (m), C_tr from `transom`; `scan_intervals` is used by the
+    /// Gauss rule only (see [`GaussPieces::scan_intervals_for`]).
+    pub fn build(
+        choice: QuadratureChoice,
+        transom_x_m: f64,
+        bow_x_m: f64,
+        chine_height_m: f64,
+        transom: &TransomCorrection,
+        scan_intervals: usize,
+    ) -> Self {
+        match choice {
+            QuadratureChoice::Uniform { sections } => Quadrature::Uniform(UniformStrips::new(
+                sections,
+                transom_x_m,
+                bow_x_m,
+                transom,
+            )),
+            QuadratureChoice::Gauss { nodes_per_piece } => Quadrature::Gauss(GaussPieces::new(
+                nodes_per_piece,
+                transom_x_m,
+                bow_x_m,
+                chine_height_m,
+                *transom,
+                scan_intervals,
+            )),
+        }
+    }
+
+    /// The same rule with another scan resolution (a no-op for uniform strips).
+    pub fn with_scan_intervals(&self, scan_intervals: usize) -> Self {
+        match self {
+            Quadrature::Uniform(_) => self.clone(),
+            Quadrature::Gauss(g) => Quadrature::Gauss(g.with_scan_intervals(scan_intervals)),
+        }
+    }
+
+    /// Visit every node with its weight (m) and transom factor. `immersion_at` gives h(x') at
     /// the current instant, for rules that place nodes at keel entry and chine wetting.
     #[inline]
     pub fn for_each_node(
         &self,
-        _immersion_at: impl Fn(f64) -> f64,
+        immersion_at: impl Fn(f64) -> f64,
         mut f: impl FnMut(f64, f64, f64),
     ) {
         match self {
@@ -67,13 +137,16 @@ impl Quadrature {
                     f(x, s.width_m, c);
                 }
             }
+            Quadrature::Gauss(g) => g.for_each_node(immersion_at, f),
         }
     }
 
-    /// Number of station evaluations one pass makes (for throughput figures).
+    /// Number of station evaluations one pass makes (for throughput figures); for the Gauss
+    /// rule the common case of two wetted pieces (chine wet aft, chine dry forward).
     pub fn nodes(&self) -> usize {
         match self {
             Quadrature::Uniform(s) => s.len(),
+            Quadrature::Gauss(g) => 2 * g.nodes_per_piece(),
         }
     }
 }

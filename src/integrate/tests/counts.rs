@@ -48,12 +48,15 @@ fn per_step_counts(scheme: Scheme, steps: usize) -> Vec<u64> {
 #[test]
 fn rhs_evaluations_per_step_snapshot() {
     // PCA: step 1 = f₀ + 3 RK4 stages + f₁ = 5; steps 2, 3 = 3 + 1 = 4; then P-E-C-E = 2.
-    let expected: [(Scheme, [u64; 6]); 5] = [
+    // Dormand–Prince at a fixed step: 7 the first time, then 6 (its last stage is the next
+    // step's first).
+    let expected: [(Scheme, [u64; 6]); 6] = [
         (Scheme::Pce, [2, 2, 2, 2, 2, 2]),
         (Scheme::Pca, [5, 4, 4, 2, 2, 2]),
         (Scheme::Rk4, [4, 4, 4, 4, 4, 4]),
         (Scheme::Rkm, [5, 5, 5, 5, 5, 5]),
         (Scheme::Rkf, [6, 6, 6, 6, 6, 6]),
+        (Scheme::Dopri, [7, 6, 6, 6, 6, 6]),
     ];
     for (scheme, counts) in expected {
         assert_eq!(per_step_counts(scheme, 6), counts, "{scheme}");

@@ -124,3 +124,23 @@ fn pca_keeps_fourth_order_across_a_step_size_change() {
         "observed {orders:.3?}"
     );
 }
+
+/// Dormand–Prince at a fixed step propagates its 5th-order solution. On the quadratic-decay
+/// problems the coarse steps are not yet asymptotic for a 5th-order method (observed 5.7 →
+/// 5.2 while halving), so the check uses the three problems whose coarse step is.
+#[test]
+fn dopri_at_a_fixed_step_is_fifth_order() {
+    let mut failures = Vec::new();
+    let mut check = |name: &str, orders: Vec<f64>| {
+        if orders.iter().any(|o| (o - 5.0).abs() >= ORDER_BAND) {
+            failures.push(format!("dopri on {name}: observed {orders:.3?}"));
+        }
+    };
+    let p = reference::exponential_decay();
+    check(p.name, observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)));
+    let p = reference::two_oscillators();
+    check(p.name, observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)));
+    let p = reference::damped_forced_oscillator();
+    check(p.name, observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)));
+    assert!(failures.is_empty(), "{failures:#?}");
+}

@@ -1,0 +1,280 @@
+//! Sectional distributions at one instant (the seed's Figs 1 and 9) and the force-convergence
+//! study over the number of sections in stopped time (its Figs 7–8).
+//!
+//! Distribution: at a state `(t, y)` every node of a quadrature with its sectional forces per
+//! unit length: the hydrodynamic force `C_tr f_h` (normal to the keel, the acceleration terms
+//! `m_a (z̈ cosθ − θ̈ x')` restored from the 2×2 solve), the cross-flow drag `C_tr f_cfd`
+//! (normal), buoyancy `f_b` (vertical, × C_tr where that option is on) and their vertical total
+//! `cosθ C_tr (f_h + f_cfd) + f_b`, which is what the heave equation integrates; and m_a, ṁ_a,
+//! ∂m_a/∂x', `ṁ_a V` and `U V ∂m_a/∂x'` (MODEL.md, "One section").
+//!
+//! Force convergence: along a trajectory of states (a steady window of the case's own run in
+//! waves; the calm running attitude in calm water) the vertical hydrodynamic total
+//! `cosθ (F_h + F_cfd) + F_b` and the integrals C_E, C_F are evaluated with each quadrature and
+//! resolution, normalised by `½ ρ U0² L B` (the seed's ½ρSV² with S = L B), and compared with
+//! the finest resolution of the same quadrature: RMSE over the trajectory's samples (evenly
+//! spaced in time, so a plain mean of squares).
+
+use crate::dynamics::{PITCH, PlaningModel, State};
+use crate::equilibrium::steady_attitude;
+use crate::hull::Zone;
+use crate::io::case::Case;
+use crate::run::{RunError, model_of};
+use crate::simulate::march_with;
+use crate::strip::{QuadratureChoice, distribution};
+use crate::waves::Wave;
+use serde::Serialize;
+use std::ops::ControlFlow;
+
+/// One node of a sectional distribution.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DistributionRow {
+    pub quadrature: &'static str,
+    /// Sections (uniform) or nodes per piece (gauss).
+    pub sections: usize,
+    /// Body station x' (m, forward of G), quadrature weight (m) and C_tr.
+    pub x_m: f64,
+    pub weight_m: f64,
+    pub c_tr: f64,
+    pub immersion_m: f64,
+    pub half_beam_m: f64,
+    /// `dry_keel`, `dry_chine` or `wet_chine` (the seed's zones A, B, C).
+    pub zone: &'static str,
+    /// Vertical total `cosθ C_tr (f_h + f_cfd) + f_b` (N/m, up).
+    pub f_total_n_m: f64,
+    /// `C_tr f_h` with the acceleration terms (N/m, up normal to the keel).
+    pub f_hydro_n_m: f64,
+    /// `C_tr f_cfd` (N/m, up normal to the keel).
+    pub f_crossflow_n_m: f64,
+    /// `f_b` (N/m, vertical up).
+    pub f_buoyancy_n_m: f64,
+    pub added_mass_kg_m: f64,
+    pub added_mass_rate_kg_m_s: f64,
+    pub added_mass_slope_kg_m2: f64,
+    /// `ṁ_a V` (N/m).
+    pub momentum_rate_n_m: f64,
+    /// `U V ∂m_a/∂x'` (N/m).
+    pub u_v_slope_n_m: f64,
+}
+
+/// The sectional distribution of `model` at `(t, y)`, labelled with `choice`.
+pub fn distribution_rows(
+    model: &PlaningModel,
+    choice: QuadratureChoice,
+    t_s: f64,
+    y: &State,
+) -> Vec<DistributionRow> {
+    let e = model.evaluate(t_s, y);
+    let inst = model.instant(t_s, y);
+    let ct = inst.cos_theta;
+    let on_buoyancy = model.options.transom_on_buoyancy;
+    distribution(&inst, &model.hull, &model.quadrature)
+        .into_iter()
+        .map(|(s, w, c_tr)| {
+            let accel = s.added_mass_kg_m * (e.z_ddot_m_s2 * ct - e.theta_ddot_rad_s2 * s.x_m);
+            let f_h = c_tr * (s.f_h_known_n_m + accel);
+            let f_cfd = c_tr * s.f_cfd_n_m;
+            let f_b = if on_buoyancy { c_tr } else { 1.0 } * s.f_b_n_m;
+            let zone = if s.immersion_m <= 0.0 {
+                Zone::DryKeel
+            } else {
+                model.hull.section_at(s.x_m).zone(s.immersion_m)
+            };
+            DistributionRow {
+                quadrature: choice.name(),
+                sections: choice.resolution(),
+                x_m: s.x_m,
+                weight_m: w,
+                c_tr,
+                immersion_m: s.immersion_m,
+                half_beam_m: s.half_beam_m,
+                zone: match zone {
+                    Zone::DryKeel => "dry_keel",
+                    Zone::DryChine => "dry_chine",
+                    Zone::WetChine => "wet_chine",
+                },
+                f_total_n_m: ct * (f_h + f_cfd) + f_b,
+                f_hydro_n_m: f_h,
+                f_crossflow_n_m: f_cfd,
+                f_buoyancy_n_m: f_b,
+                added_mass_kg_m: s.added_mass_kg_m,
+                added_mass_rate_kg_m_s: s.added_mass_rate_kg_m_s,
+                added_mass_slope_kg_m2: s.added_mass_slope_kg_m2,
+                momentum_rate_n_m: s.momentum_rate_n_m,
+                u_v_slope_n_m: s.u_m_s * s.v_m_s * s.added_mass_slope_kg_m2,
+            }
+        })
+        .collect()
+}
+
+/// The model of `case` with another quadrature.
+pub fn model_with(case: &Case, choice: QuadratureChoice) -> PlaningModel {
+    PlaningModel::with_quadrature(
+        case.hull,
+        case.water,
+        case.speed_m_s,
+        case.wave,
+        case.model,
+        choice,
+        case.numerics.ramp_s,
+    )
+}
+
+/// The state of `case` at time `at_s` of its run (its own numerics, from the calm running
+/// attitude with the wave ramped in), or the calm running attitude itself (t = 0) for `None`.
+pub fn state_at(case: &Case, at_s: Option<f64>) -> Result<(f64, State), RunError> {
+    let mut model = model_of(case);
+    let eq = steady_attitude(&model)?;
+    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let Some(at_s) = at_s.filter(|&t| t > 0.0) else {
+        return Ok((0.0, y0));
+    };
+    let stepping = case.numerics.stepping();
+    let samples = (at_s / stepping.sample_dt_s()).round().max(1.0) as u64;
+    let (y, _) = march_with(&mut model, &stepping, 0.0, y0, samples, |_| {
+        ControlFlow::Continue(())
+    })?;
+    Ok((samples as f64 * stepping.sample_dt_s(), y))
+}
+
+/// States along the case's own run: in waves `periods` encounter periods ending at the end of
+/// the run, about `per_period` samples each; in calm water the running attitude alone.
+pub fn trajectory(
+    case: &Case,
+    periods: usize,
+    per_period: usize,
+) -> Result<Vec<(f64, State)>, RunError> {
+    let Wave::Regular(w) = case.wave else {
+        return Ok(vec![state_at(case, None)?]);
+    };
+    let mut model = model_of(case);
+    let eq = steady_attitude(&model)?;
+    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let stepping = case.numerics.stepping();
+    let dt = stepping.sample_dt_s();
+    let period = w.encounter_period_s(case.speed_m_s);
+    let samples = (case.numerics.duration_s / dt).round() as u64;
+    let t_from = samples as f64 * dt - periods as f64 * period;
+    let every = ((period / per_period.max(1) as f64 / dt).round() as u64).max(1);
+    let mut out = Vec::with_capacity(periods * per_period + 2);
+    let mut k = 0u64;
+    march_with(&mut model, &stepping, 0.0, y0, samples, |s| {
+        if s.t_s >= t_from && k.is_multiple_of(every) {
+            out.push((s.t_s, *s.state));
+        }
+        k += 1;
+        ControlFlow::Continue(())
+    })?;
+    Ok(out)
+}
+
+/// One row of force_convergence.csv.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ForceConvergenceRow {
+    pub quadrature: &'static str,
+    /// Sections (uniform) or nodes per piece (gauss).
+    pub sections: usize,
+    /// Most station evaluations one pass made along the trajectory.
+    pub max_stations: usize,
+    /// RMSE of the normalised vertical total force against the finest resolution of the same
+    /// quadrature, and that RMSE over the RMS of the finest's normalised total.
+    pub rmse_total_force: f64,
+    pub relative_rmse_total_force: f64,
+    /// RMSE of the normalised C_E and C_F.
+    pub rmse_c_e: f64,
+    pub rmse_c_f: f64,
+    /// Mean normalised total force along the trajectory.
+    pub mean_total_force: f64,
+}
+
+/// Normalised `[total, C_E, C_F]` and the stations per pass of `model` at each state.
+fn forces_along(model: &PlaningModel, traj: &[(f64, State)], q: f64) -> (Vec<[f64; 3]>, usize) {
+    let mut most = 0;
+    let values = traj
+        .iter()
+        .map(|(t, y)| {
+            let e = model.evaluate(*t, y);
+            most = most.max(super::grid::stations_at(model, *t, y));
+            let ct = y[PITCH].cos();
+            let total = ct * (e.f_h_n + e.integrals.f_cfd_n) + e.integrals.f_b_n;
+            [total / q, e.integrals.c_e / q, e.integrals.c_f / q]
+        })
+        .collect();
+    (values, most)
+}
+
+/// The force-convergence study of `case` along `traj`: uniform strips at each of `uniform`
+/// sections and the Gauss rule at each of `gauss` nodes per piece, each against the finest of
+/// its own list. Rows in list order, uniform first.
+pub fn force_convergence(
+    case: &Case,
+    traj: &[(f64, State)],
+    uniform: &[usize],
+    gauss: &[usize],
+) -> Vec<ForceConvergenceRow> {
+    let q = 0.5
+        * case.water.density_kg_m3
+        * case.speed_m_s
+        * case.speed_m_s
+        * case.hull.length_m
+        * case.hull.beam_m;
+    let mut rows = Vec::new();
+    let groups: [(&[usize], fn(usize) -> QuadratureChoice); 2] = [
+        (uniform, |n| QuadratureChoice::Uniform { sections: n }),
+        (gauss, |n| QuadratureChoice::Gauss { nodes_per_piece: n }),
+    ];
+    for (list, make) in groups {
+        let Some(&finest) = list.iter().max() else {
+            continue;
+        };
+        let (reference, _) = forces_along(&model_with(case, make(finest)), traj, q);
+        let n = reference.len().max(1) as f64;
+        let rms_ref = (reference.iter().map(|v| v[0] * v[0]).sum::<f64>() / n).sqrt();
+        for &res in list {
+            let choice = make(res);
+            let (values, most) = forces_along(&model_with(case, choice), traj, q);
+            let rmse = |k: usize| {
+                (values
+                    .iter()
+                    .zip(&reference)
+                    .map(|(a, b)| (a[k] - b[k]).powi(2))
+                    .sum::<f64>()
+                    / n)
+                    .sqrt()
+            };
+            let total = rmse(0);
+            rows.push(ForceConvergenceRow {
+                quadrature: choice.name(),
+                sections: res,
+                max_stations: most,
+                rmse_total_force: total,
+                relative_rmse_total_force: total / rms_ref.max(f64::MIN_POSITIVE),
+                rmse_c_e: rmse(1),
+                rmse_c_f: rmse(2),
+                mean_total_force: values.iter().map(|v| v[0]).sum::<f64>() / n,
+            });
+        }
+    }
+    rows
+}
+
+/// The smallest resolution of `quadrature` from which on every listed resolution has a
+/// relative total-force RMSE at most `threshold`, with its most stations per pass.
+pub fn sections_needed(
+    rows: &[ForceConvergenceRow],
+    quadrature: &str,
+    threshold: f64,
+) -> Option<(usize, usize)> {
+    let mut mine: Vec<&ForceConvergenceRow> =
+        rows.iter().filter(|r| r.quadrature == quadrature).collect();
+    mine.sort_by_key(|r| r.sections);
+    let mut answer = None;
+    for r in mine.iter().rev() {
+        if r.relative_rmse_total_force <= threshold {
+            answer = Some((r.sections, r.max_stations));
+        } else {
+            break;
+        }
+    }
+    answer
+}
