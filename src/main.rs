@@ -13,6 +13,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(args) => cli::run::run(args),
+        Command::Converge(args) => cli::converge::run(args),
+        Command::Sections(args) => cli::sections::run(args),
         Command::Presets { name } => presets_command(name.as_deref()),
     };
     match result {

@@ -215,7 +215,12 @@ pub fn march_adaptive(
         return Ok((y, stats));
     }
     let t_end = t0_s + samples as f64 * sample_dt_s;
-    let mut f: State = [y[HEAVE_VEL], y[PITCH_RATE], e0.z_ddot_m_s2, e0.theta_ddot_rad_s2];
+    let mut f: State = [
+        y[HEAVE_VEL],
+        y[PITCH_RATE],
+        e0.z_ddot_m_s2,
+        e0.theta_ddot_rad_s2,
+    ];
     let mut t = t0_s;
     let mut k = 1u64;
     'march: while k <= samples {
@@ -225,10 +230,16 @@ pub fn march_adaptive(
             .map_err(adaptive_err(t, y))?;
         stats.steps += 1;
         if !y.iter().all(|v| v.is_finite()) {
-            return Err(MarchError::NonFinite { time_s: t, state: y });
+            return Err(MarchError::NonFinite {
+                time_s: t,
+                state: y,
+            });
         }
         if y[PITCH].abs() > MAX_TRIM_RAD {
-            return Err(MarchError::TrimDiverged { time_s: t, state: y });
+            return Err(MarchError::TrimDiverged {
+                time_s: t,
+                state: y,
+            });
         }
         f = match stepper.last_derivative() {
             Some((_, d)) => *d,

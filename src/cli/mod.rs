@@ -2,7 +2,10 @@
 //! the library.
 
 pub mod case_args;
+pub mod converge;
 pub mod run;
+pub mod sections;
+pub mod study_args;
 
 use clap::{Parser, Subcommand};
 
@@ -19,6 +22,12 @@ pub enum Command {
     /// Run one case: calm running attitude, then a time-marched run; writes history.csv and
     /// summary.json.
     Run(run::RunArgs),
+    /// Convergence over integrators × sections × time steps against the finest run (seed
+    /// Figs 5, 6, 10–12, Table 2); writes converge.csv, table2.md, converge_summary.json, plots.
+    Converge(converge::ConvergeArgs),
+    /// Sectional forces and added mass along the length at one instant (seed Figs 1, 9), the
+    /// integrals C_A…C_R, and force convergence over sections (Figs 7–8).
+    Sections(sections::SectionsArgs),
     /// List the built-in presets, or print one as a case file.
     Presets {
         /// Print this preset as TOML.

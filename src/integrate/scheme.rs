@@ -162,7 +162,11 @@ mod tests {
             listed.join(", "),
             "message stays in step with EVERY"
         );
-        assert_eq!(Scheme::EVERY[..5], Scheme::ALL, "EVERY is the seed's five, then dopri");
+        assert_eq!(
+            Scheme::EVERY[..5],
+            Scheme::ALL,
+            "EVERY is the seed's five, then dopri"
+        );
     }
 
     #[test]

@@ -69,8 +69,16 @@ mod tests {
             let (x, w) = rule(n);
             assert!(x.windows(2).all(|p| p[0] < p[1]), "n = {n}: nodes ascend");
             for k in 0..2 * n {
-                let exact = if k % 2 == 0 { 2.0 / (k as f64 + 1.0) } else { 0.0 };
-                let got: f64 = x.iter().zip(&w).map(|(xi, wi)| wi * xi.powi(k as i32)).sum();
+                let exact = if k % 2 == 0 {
+                    2.0 / (k as f64 + 1.0)
+                } else {
+                    0.0
+                };
+                let got: f64 = x
+                    .iter()
+                    .zip(&w)
+                    .map(|(xi, wi)| wi * xi.powi(k as i32))
+                    .sum();
                 assert!(
                     (got - exact).abs() < ROUND_OFF,
                     "n = {n}, degree {k}: {got} vs {exact}"

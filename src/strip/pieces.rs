@@ -80,9 +80,9 @@ impl GaussPieces {
     pub fn scan_intervals_for(length_m: f64, wavelength_m: Option<f64>) -> usize {
         match wavelength_m {
             None => 1,
-            Some(l) if l > 0.0 && l.is_finite() => ((SCAN_PER_WAVELENGTH * length_m / l).ceil()
-                as usize)
-                .clamp(2, MAX_SCAN_INTERVALS),
+            Some(l) if l > 0.0 && l.is_finite() => {
+                ((SCAN_PER_WAVELENGTH * length_m / l).ceil() as usize).clamp(2, MAX_SCAN_INTERVALS)
+            }
             Some(_) => MAX_SCAN_INTERVALS,
         }
     }
@@ -108,7 +108,11 @@ impl GaussPieces {
     /// Visit every node of every wetted piece with its weight (m) and C_tr. No allocation: the
     /// break points live in a fixed array on the stack.
     #[inline]
-    pub fn for_each_node(&self, immersion_at: impl Fn(f64) -> f64, mut f: impl FnMut(f64, f64, f64)) {
+    pub fn for_each_node(
+        &self,
+        immersion_at: impl Fn(f64) -> f64,
+        mut f: impl FnMut(f64, f64, f64),
+    ) {
         let mut breaks = [0.0f64; MAX_BREAKS];
         let nb = self.break_points(&immersion_at, &mut breaks);
         for pair in breaks[..nb].windows(2) {
@@ -131,7 +135,11 @@ impl GaussPieces {
 
     /// Fill `breaks` with the transom, every crossing of h = 0 and h = h_c in order, and the
     /// bow; returns how many.
-    fn break_points(&self, immersion_at: &impl Fn(f64) -> f64, breaks: &mut [f64; MAX_BREAKS]) -> usize {
+    fn break_points(
+        &self,
+        immersion_at: &impl Fn(f64) -> f64,
+        breaks: &mut [f64; MAX_BREAKS],
+    ) -> usize {
         let (x_tr, x_bow) = (self.transom_x_m, self.bow_x_m);
         let n = self.scan_intervals;
         let dx = (x_bow - x_tr) / n as f64;
@@ -218,13 +226,23 @@ mod tests {
         // h = 0.01 + 0.02 cos(2π x'/0.6) on [0, 1.2]: two wavelengths, h > 0 where
         // cos > −1/2, i.e. on 2/3 of each wavelength; the wetted length is 0.8 m. With h_c =
         // 0.025 the chine is wet where cos > 3/4: 2·acos(3/4)/(2π) of each wavelength.
-        let q = GaussPieces::new(6, 0.0, 1.2, 0.025, no_transom(), GaussPieces::scan_intervals_for(1.2, Some(0.6)));
+        let q = GaussPieces::new(
+            6,
+            0.0,
+            1.2,
+            0.025,
+            no_transom(),
+            GaussPieces::scan_intervals_for(1.2, Some(0.6)),
+        );
         let h = |x: f64| 0.01 + 0.02 * (std::f64::consts::TAU * x / 0.6).cos();
         let wetted = integral(&q, h, |_| 1.0);
         assert!((wetted - 0.8).abs() < ROUND_OFF_M, "{wetted}");
         let chine_wet = integral(&q, h, |x| if h(x) >= 0.025 { 1.0 } else { 0.0 });
         let expected = 2.0 * 0.6 * 2.0 * 0.75f64.acos() / std::f64::consts::TAU;
-        assert!((chine_wet - expected).abs() < ROUND_OFF_M, "{chine_wet} vs {expected}");
+        assert!(
+            (chine_wet - expected).abs() < ROUND_OFF_M,
+            "{chine_wet} vs {expected}"
+        );
     }
 
     #[test]

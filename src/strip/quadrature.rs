@@ -98,12 +98,9 @@ impl Quadrature {
         scan_intervals: usize,
     ) -> Self {
         match choice {
-            QuadratureChoice::Uniform { sections } => Quadrature::Uniform(UniformStrips::new(
-                sections,
-                transom_x_m,
-                bow_x_m,
-                transom,
-            )),
+            QuadratureChoice::Uniform { sections } => {
+                Quadrature::Uniform(UniformStrips::new(sections, transom_x_m, bow_x_m, transom))
+            }
             QuadratureChoice::Gauss { nodes_per_piece } => Quadrature::Gauss(GaussPieces::new(
                 nodes_per_piece,
                 transom_x_m,

@@ -287,6 +287,57 @@ pub fn rao_cost(
     (pick(false), pick(true))
 }
 
+/// The seed's Table 2 for one fixed-step integrator as a Markdown table: rows sections,
+/// columns Δt, each cell the march's wall time over that integrator's cheapest run ("Ts"),
+/// `diverged` where the run failed. `None` when the integrator has no rows.
+pub fn cost_table(rows: &[ConvergeRow], integrator: &str) -> Option<String> {
+    let mine: Vec<&ConvergeRow> = rows
+        .iter()
+        .filter(|r| r.integrator == integrator && r.rtol.is_none())
+        .collect();
+    let cheapest = mine
+        .iter()
+        .filter_map(|r| r.wall_time_s)
+        .fold(f64::INFINITY, f64::min);
+    if mine.is_empty() {
+        return None;
+    }
+    let mut sections: Vec<usize> = Vec::new();
+    let mut dts: Vec<f64> = Vec::new();
+    for r in &mine {
+        if !sections.contains(&r.sections) {
+            sections.push(r.sections);
+        }
+        if !dts.contains(&r.dt_s) {
+            dts.push(r.dt_s);
+        }
+    }
+    let mut text = format!(
+        "{integrator}: wall time of the march over its cheapest run (Ts)\n\n| sections \\ Δt (s) |"
+    );
+    for dt in &dts {
+        text.push_str(&format!(" {dt} |"));
+    }
+    text.push('\n');
+    text.push_str(&"|---".repeat(dts.len() + 1));
+    text.push_str("|\n");
+    for n in &sections {
+        text.push_str(&format!("| {n} |"));
+        for dt in &dts {
+            let cell = mine
+                .iter()
+                .find(|r| r.sections == *n && r.dt_s == *dt)
+                .map_or("-".to_owned(), |r| match r.wall_time_s {
+                    Some(w) => format!("{:.2} Ts", w / cheapest.max(1e-12)),
+                    None => "diverged".to_owned(),
+                });
+            text.push_str(&format!(" {cell} |"));
+        }
+        text.push('\n');
+    }
+    Some(text)
+}
+
 /// What converge_summary.json holds.
 #[derive(Clone, Debug, Serialize)]
 pub struct ConvergeStudy {
@@ -367,8 +418,10 @@ mod tests {
         );
         assert_eq!(js.len(), 2 * 2 + 2 * 2 + 2 * 2);
         let w = window();
-        let mut outcomes: Vec<Outcome<RunRecord>> =
-            js.iter().map(|_| Outcome::Done(record(|t| t, &w))).collect();
+        let mut outcomes: Vec<Outcome<RunRecord>> = js
+            .iter()
+            .map(|_| Outcome::Done(record(|t| t, &w)))
+            .collect();
         let finest = js
             .iter()
             .position(|j| j.integrator == Scheme::Rk4 && j.resolution == 80 && j.dt_s == 0.001)
@@ -377,7 +430,10 @@ mod tests {
         // If it diverged, the next finest rk4 run (80 sections at 0.01 s) takes its place.
         outcomes[finest] = Outcome::Failed("diverged".into());
         let next = reference_index(&js, &outcomes).unwrap();
-        assert_eq!((js[next].integrator, js[next].resolution, js[next].dt_s), (Scheme::Rk4, 80, 0.01));
+        assert_eq!(
+            (js[next].integrator, js[next].resolution, js[next].dt_s),
+            (Scheme::Rk4, 80, 0.01)
+        );
         let (rows, r) = rows(&js, &outcomes, "uniform", &w).unwrap();
         assert_eq!(r, Some(next));
         assert_eq!(rows[next].status, "reference");

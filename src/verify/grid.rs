@@ -70,7 +70,9 @@ impl StudyWindow {
                 if (cycles as usize) < MIN_RESPONSE_CYCLES {
                     return Err(StudyError::Invalid {
                         field: "numerics.duration_s",
-                        value: format!("{duration} s ({cycles} whole encounter cycles after the ramp)"),
+                        value: format!(
+                            "{duration} s ({cycles} whole encounter cycles after the ramp)"
+                        ),
                         allowed: format!(
                             "long enough for {MIN_RESPONSE_CYCLES} cycles in the second half after the ramp"
                         ),

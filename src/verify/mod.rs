@@ -6,6 +6,7 @@
 //! | `grid.rs` | the common steady window and time grid of a study; one run recorded on it |
 //! | `converge.rs` | the sections × Δt × integrator study: RMSE against the finest run, heave-maxima statistics, relative cost |
 //! | `sections.rs` | sectional distributions at one instant (Figs 1, 9) and the force-convergence study over sections (Figs 7–8) |
+//! | `plots.rs` | the figures of both studies |
 //!
 //! Normalisations are the seed's (MODEL.md, "Post-processing"): heave by the wave height H,
 //! pitch by the wave slope 2πH/λ, accelerations by g; in calm water heave by the beam B and
@@ -13,10 +14,12 @@
 
 pub mod converge;
 pub mod grid;
+pub mod plots;
 pub mod sections;
 
 pub use converge::{ConvergeJob, ConvergeRow, ConvergeStudy, RaoCost, reference_index, rows};
 pub use grid::{RunRecord, StudyWindow, record_run};
 pub use sections::{
-    DistributionRow, ForceConvergenceRow, force_convergence, sections_needed, trajectory,
+    DistributionRow, ForceConvergenceRow, distribution_rows, force_convergence, model_with,
+    sections_needed, state_at, trajectory,
 };

@@ -168,6 +168,9 @@ pub fn trajectory(
     Ok(out)
 }
 
+/// A resolution list and how to make its quadrature.
+type ResolutionGroup<'a> = (&'a [usize], fn(usize) -> QuadratureChoice);
+
 /// One row of force_convergence.csv.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ForceConvergenceRow {
@@ -180,6 +183,9 @@ pub struct ForceConvergenceRow {
     /// quadrature, and that RMSE over the RMS of the finest's normalised total.
     pub rmse_total_force: f64,
     pub relative_rmse_total_force: f64,
+    /// The same relative RMSE against the converged total: the Gauss rule at its finest listed
+    /// resolution (the uniform finest when no Gauss list is given).
+    pub relative_rmse_vs_converged: f64,
     /// RMSE of the normalised C_E and C_F.
     pub rmse_c_e: f64,
     pub rmse_c_f: f64,
@@ -219,7 +225,18 @@ pub fn force_convergence(
         * case.hull.length_m
         * case.hull.beam_m;
     let mut rows = Vec::new();
-    let groups: [(&[usize], fn(usize) -> QuadratureChoice); 2] = [
+    let converged = match (gauss.iter().max(), uniform.iter().max()) {
+        (Some(&n), _) => Some(QuadratureChoice::Gauss { nodes_per_piece: n }),
+        (None, Some(&n)) => Some(QuadratureChoice::Uniform { sections: n }),
+        (None, None) => None,
+    }
+    .map(|c| forces_along(&model_with(case, c), traj, q).0)
+    .unwrap_or_default();
+    let rms = |v: &[[f64; 3]]| {
+        (v.iter().map(|x| x[0] * x[0]).sum::<f64>() / v.len().max(1) as f64).sqrt()
+    };
+    let rms_converged = rms(&converged);
+    let groups: [ResolutionGroup; 2] = [
         (uniform, |n| QuadratureChoice::Uniform { sections: n }),
         (gauss, |n| QuadratureChoice::Gauss { nodes_per_piece: n }),
     ];
@@ -229,19 +246,20 @@ pub fn force_convergence(
         };
         let (reference, _) = forces_along(&model_with(case, make(finest)), traj, q);
         let n = reference.len().max(1) as f64;
-        let rms_ref = (reference.iter().map(|v| v[0] * v[0]).sum::<f64>() / n).sqrt();
+        let rms_ref = rms(&reference);
         for &res in list {
             let choice = make(res);
             let (values, most) = forces_along(&model_with(case, choice), traj, q);
-            let rmse = |k: usize| {
+            let rmse_to = |to: &[[f64; 3]], k: usize| {
                 (values
                     .iter()
-                    .zip(&reference)
+                    .zip(to)
                     .map(|(a, b)| (a[k] - b[k]).powi(2))
                     .sum::<f64>()
                     / n)
                     .sqrt()
             };
+            let rmse = |k: usize| rmse_to(&reference, k);
             let total = rmse(0);
             rows.push(ForceConvergenceRow {
                 quadrature: choice.name(),
@@ -249,6 +267,8 @@ pub fn force_convergence(
                 max_stations: most,
                 rmse_total_force: total,
                 relative_rmse_total_force: total / rms_ref.max(f64::MIN_POSITIVE),
+                relative_rmse_vs_converged: rmse_to(&converged, 0)
+                    / rms_converged.max(f64::MIN_POSITIVE),
                 rmse_c_e: rmse(1),
                 rmse_c_f: rmse(2),
                 mean_total_force: values.iter().map(|v| v[0]).sum::<f64>() / n,

@@ -137,10 +137,19 @@ fn dopri_at_a_fixed_step_is_fifth_order() {
         }
     };
     let p = reference::exponential_decay();
-    check(p.name, observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)));
+    check(
+        p.name,
+        observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)),
+    );
     let p = reference::two_oscillators();
-    check(p.name, observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)));
+    check(
+        p.name,
+        observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)),
+    );
     let p = reference::damped_forced_oscillator();
-    check(p.name, observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)));
+    check(
+        p.name,
+        observed_orders(p.dt_coarse_s, |dt| max_global_error(&p, Scheme::Dopri, dt)),
+    );
     assert!(failures.is_empty(), "{failures:#?}");
 }

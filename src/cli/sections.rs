@@ -1,0 +1,204 @@
+//! `planing sections`: the sectional distribution at one instant (seed Figs 1 and 9) with the
+//! integrals C_A … C_R there, and the force-convergence study over sections (Figs 7–8) for the
+//! uniform strips and the Gauss rule.
+
+use super::case_args::CaseArgs;
+use anyhow::Result;
+use clap::Args;
+use planing::dynamics::State;
+use planing::io::output::{create_dir, write_csv, write_json};
+use planing::strip::{ForceIntegrals, QuadratureChoice};
+use planing::verify::plots::{distribution_figures, force_convergence_figure};
+use planing::verify::sections::{
+    DistributionRow, ForceConvergenceRow, distribution_rows, force_convergence, model_with,
+    sections_needed, state_at, trajectory,
+};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Encounter periods of the force-convergence trajectory, and samples in each.
+const TRAJECTORY_PERIODS: usize = 2;
+const SAMPLES_PER_PERIOD: usize = 100;
+
+#[derive(Args, Debug)]
+pub struct SectionsArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Instant (s into the run) of the distribution [default: the calm running attitude].
+    #[arg(long, value_name = "T")]
+    pub at: Option<f64>,
+    /// Uniform section counts compared in the added-mass figure (seed Fig. 9).
+    #[arg(
+        long,
+        value_name = "LIST",
+        value_delimiter = ',',
+        default_value = "80,240,400,560"
+    )]
+    pub compare: Vec<usize>,
+    /// Uniform section counts of the force-convergence study [default: 40 to 1000 by 40].
+    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    pub force_sections: Vec<usize>,
+    /// Nodes per piece of the Gauss rule in the force-convergence study.
+    #[arg(
+        long,
+        value_name = "LIST",
+        value_delimiter = ',',
+        default_value = "1,2,3,4,5,6,7,8,9,10,11,12,13,14,16,20,24,32"
+    )]
+    pub gauss_nodes: Vec<usize>,
+    /// Relative total-force RMSE (a fraction of the finest's RMS) that "sections needed" meets.
+    #[arg(long, value_name = "FRACTION", default_value_t = 0.001)]
+    pub threshold: f64,
+    /// Output directory (created); default out/<case name>-sections.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Sections needed by one quadrature.
+#[derive(Serialize)]
+struct Needed {
+    quadrature: &'static str,
+    /// Sections (uniform) or nodes per piece (gauss); `None` if no listed resolution meets it.
+    resolution: Option<usize>,
+    /// Most station evaluations per pass at that resolution.
+    stations: Option<usize>,
+}
+
+#[derive(Serialize)]
+struct SectionsSummary {
+    case: String,
+    t_s: f64,
+    /// `(z_G [m, down], θ [rad], ż_G [m/s], θ̇ [rad/s])`.
+    state: State,
+    quadrature: QuadratureChoice,
+    integrals: ForceIntegrals,
+    /// Vertical hydrodynamic total `cosθ (F_h + F_cfd) + F_b` (N), F_h and moment M_h.
+    total_force_n: f64,
+    f_h_n: f64,
+    m_h_n_m: f64,
+    trajectory_samples: usize,
+    threshold: f64,
+    needed: Vec<Needed>,
+}
+
+pub fn run(args: &SectionsArgs) -> Result<()> {
+    let file = args.case.case_file()?;
+    let case = file.resolve()?;
+    for (field, list) in [
+        ("--compare", &args.compare),
+        ("--force-sections", &args.force_sections),
+    ] {
+        if let Some(n) = list.iter().find(|&&n| n < planing::io::case::MIN_SECTIONS) {
+            return Err(planing::io::case::CaseError::Invalid {
+                field: field.into(),
+                value: n.to_string(),
+                allowed: format!("at least {}", planing::io::case::MIN_SECTIONS),
+            }
+            .into());
+        }
+    }
+    if let Some(n) = args.gauss_nodes.iter().find(|&&n| !(1..=64).contains(&n)) {
+        return Err(planing::io::case::CaseError::Invalid {
+            field: "--gauss-nodes".into(),
+            value: n.to_string(),
+            allowed: "1 to 64".into(),
+        }
+        .into());
+    }
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-sections", case.name)));
+    let (t, y) = state_at(&case, args.at)?;
+    let own_choice = case.numerics.quadrature;
+    let own_model = model_with(&case, own_choice);
+    let own = distribution_rows(&own_model, own_choice, t, &y);
+    let mut compare: Vec<DistributionRow> = Vec::new();
+    for &n in &args.compare {
+        let c = QuadratureChoice::Uniform { sections: n };
+        compare.extend(distribution_rows(&model_with(&case, c), c, t, &y));
+    }
+    let e = own_model.evaluate(t, &y);
+    let traj = trajectory(&case, TRAJECTORY_PERIODS, SAMPLES_PER_PERIOD)?;
+    let uniform: Vec<usize> = if args.force_sections.is_empty() {
+        (1..=25).map(|k| 40 * k).collect()
+    } else {
+        args.force_sections.clone()
+    };
+    let rows: Vec<ForceConvergenceRow> =
+        force_convergence(&case, &traj, &uniform, &args.gauss_nodes);
+    let needed = ["uniform", "gauss"]
+        .into_iter()
+        .map(|q| {
+            let n = sections_needed(&rows, q, args.threshold);
+            Needed {
+                quadrature: q,
+                resolution: n.map(|v| v.0),
+                stations: n.map(|v| v.1),
+            }
+        })
+        .collect();
+    let summary = SectionsSummary {
+        case: case.name.clone(),
+        t_s: t,
+        state: y,
+        quadrature: own_choice,
+        integrals: e.integrals,
+        total_force_n: y[1].cos() * (e.f_h_n + e.integrals.f_cfd_n) + e.integrals.f_b_n,
+        f_h_n: e.f_h_n,
+        m_h_n_m: e.m_h_n_m,
+        trajectory_samples: traj.len(),
+        threshold: args.threshold,
+        needed,
+    };
+    create_dir(&out)?;
+    write_csv(&out.join("sections.csv"), &own)?;
+    write_csv(&out.join("sections_compare.csv"), &compare)?;
+    write_csv(&out.join("force_convergence.csv"), &rows)?;
+    write_json(&out.join("sections_summary.json"), &summary)?;
+    distribution_figures(&own, &compare, &case.name, &out)?;
+    force_convergence_figure(&rows, &case.name, &out)?;
+
+    let ig = &summary.integrals;
+    println!(
+        "{} at t = {:.4} s ({} {}): total vertical force {:.4} N, F_h {:.4} N, M_h {:.4} N m",
+        case.name,
+        t,
+        own_choice.name(),
+        own_choice.resolution(),
+        summary.total_force_n,
+        summary.f_h_n,
+        summary.m_h_n_m
+    );
+    println!(
+        "C_A {:.5} C_B {:.5} C_C {:.5} C_D {:.5} C_E {:.5} C_F {:.5} C_G {:.5} C_H {:.5}",
+        ig.c_a, ig.c_b, ig.c_c, ig.c_d, ig.c_e, ig.c_f, ig.c_g, ig.c_h
+    );
+    println!(
+        "C_K {:.5} C_M {:.5} C_N {:.5} C_O {:.5} C_P {:.5} C_Q {:.5} C_R {:.5}",
+        ig.c_k, ig.c_m, ig.c_n, ig.c_o, ig.c_p, ig.c_q, ig.c_r
+    );
+    println!(
+        "force convergence over {} states: sections needed for a total-force RMSE under {}% of the finest's RMS:",
+        traj.len(),
+        100.0 * args.threshold
+    );
+    for n in &summary.needed {
+        match (n.resolution, n.stations) {
+            (Some(r), Some(s)) => println!(
+                "  {}: {} {} ({} stations per pass at most)",
+                n.quadrature,
+                r,
+                if n.quadrature == "gauss" {
+                    "nodes per piece"
+                } else {
+                    "sections"
+                },
+                s
+            ),
+            _ => println!("  {}: none of the listed resolutions", n.quadrature),
+        }
+    }
+    println!("wrote {}", out.display());
+    Ok(())
+}
