@@ -55,6 +55,10 @@ pub struct ConvergeArgs {
     /// Quadrature: uniform or gauss [default: the case's].
     #[arg(long, value_name = "NAME")]
     pub quadrature: Option<String>,
+    /// Runs of each grid point, keeping the shortest march wall time (timings on a shared
+    /// machine); the histories of repeats are identical.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub repeat: usize,
     /// Worker threads (1 for clean timings); default all cores.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
@@ -165,7 +169,14 @@ pub fn run(args: &ConvergeArgs) -> Result<()> {
             Some(&out.join("converge.journal.jsonl")),
             args.resume,
             "converge",
-            |(i, _)| record_run(&cases[*i], &window).map_err(|e| e.to_string()),
+            |(i, _)| {
+                let mut best = record_run(&cases[*i], &window).map_err(|e| e.to_string())?;
+                for _ in 1..args.repeat {
+                    let again = record_run(&cases[*i], &window).map_err(|e| e.to_string())?;
+                    best.wall_time_s = best.wall_time_s.min(again.wall_time_s);
+                }
+                Ok(best)
+            },
         )
     };
     let outcomes = match args.threads {

@@ -10,8 +10,8 @@ use planing::io::output::{create_dir, write_csv, write_json};
 use planing::strip::{ForceIntegrals, QuadratureChoice};
 use planing::verify::plots::{distribution_figures, force_convergence_figure};
 use planing::verify::sections::{
-    DistributionRow, ForceConvergenceRow, distribution_rows, force_convergence, model_with,
-    sections_needed, state_at, trajectory,
+    DistributionRow, ForceConvergenceRow, captive_trajectory, distribution_rows, force_convergence,
+    model_with, sections_needed, state_at, trajectory,
 };
 use serde::Serialize;
 use std::path::PathBuf;
@@ -46,6 +46,11 @@ pub struct SectionsArgs {
         default_value = "1,2,3,4,5,6,7,8,9,10,11,12,13,14,16,20,24,32"
     )]
     pub gauss_nodes: Vec<usize>,
+    /// States of the force study: `run` (the case's own run, its last two encounter periods)
+    /// or `captive` (held at the calm running attitude while the wave passes). A run that
+    /// fails (leaves the water) is reported and the captive states are used instead.
+    #[arg(long, value_name = "KIND", default_value = "run")]
+    pub trajectory: String,
     /// Relative total-force RMSE (a fraction of the finest's RMS) that "sections needed" meets.
     #[arg(long, value_name = "FRACTION", default_value_t = 0.001)]
     pub threshold: f64,
@@ -58,10 +63,14 @@ pub struct SectionsArgs {
 #[derive(Serialize)]
 struct Needed {
     quadrature: &'static str,
-    /// Sections (uniform) or nodes per piece (gauss); `None` if no listed resolution meets it.
+    /// Sections (uniform) or nodes per piece (gauss) for an RMSE under the threshold against
+    /// the finest of the same list; `None` if no resolution below the finest meets it.
     resolution: Option<usize>,
     /// Most station evaluations per pass at that resolution.
     stations: Option<usize>,
+    /// The same against the converged total (the Gauss rule at its finest).
+    resolution_vs_converged: Option<usize>,
+    stations_vs_converged: Option<usize>,
 }
 
 #[derive(Serialize)]
@@ -76,6 +85,8 @@ struct SectionsSummary {
     total_force_n: f64,
     f_h_n: f64,
     m_h_n_m: f64,
+    /// `run`, `captive`, or `captive (run failed: …)`.
+    trajectory: String,
     trajectory_samples: usize,
     threshold: f64,
     needed: Vec<Needed>,
@@ -119,7 +130,25 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
         compare.extend(distribution_rows(&model_with(&case, c), c, t, &y));
     }
     let e = own_model.evaluate(t, &y);
-    let traj = trajectory(&case, TRAJECTORY_PERIODS, SAMPLES_PER_PERIOD)?;
+    let captive = || captive_trajectory(&case, TRAJECTORY_PERIODS, SAMPLES_PER_PERIOD);
+    let (traj, traj_kind) = match args.trajectory.as_str() {
+        "captive" => (captive()?, "captive".to_owned()),
+        "run" => match trajectory(&case, TRAJECTORY_PERIODS, SAMPLES_PER_PERIOD) {
+            Ok(t) => (t, "run".to_owned()),
+            Err(e) => {
+                eprintln!("the case's run failed ({e}); the force study uses the captive states");
+                (captive()?, format!("captive (run failed: {e})"))
+            }
+        },
+        other => {
+            return Err(planing::io::case::CaseError::Invalid {
+                field: "--trajectory".into(),
+                value: other.into(),
+                allowed: "run or captive".into(),
+            }
+            .into());
+        }
+    };
     let uniform: Vec<usize> = if args.force_sections.is_empty() {
         (1..=25).map(|k| 40 * k).collect()
     } else {
@@ -130,11 +159,14 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
     let needed = ["uniform", "gauss"]
         .into_iter()
         .map(|q| {
-            let n = sections_needed(&rows, q, args.threshold);
+            let n = sections_needed(&rows, q, args.threshold, false);
+            let c = sections_needed(&rows, q, args.threshold, true);
             Needed {
                 quadrature: q,
                 resolution: n.map(|v| v.0),
                 stations: n.map(|v| v.1),
+                resolution_vs_converged: c.map(|v| v.0),
+                stations_vs_converged: c.map(|v| v.1),
             }
         })
         .collect();
@@ -147,6 +179,7 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
         total_force_n: y[1].cos() * (e.f_h_n + e.integrals.f_cfd_n) + e.integrals.f_b_n,
         f_h_n: e.f_h_n,
         m_h_n_m: e.m_h_n_m,
+        trajectory: traj_kind,
         trajectory_samples: traj.len(),
         threshold: args.threshold,
         needed,
@@ -179,25 +212,33 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
         ig.c_k, ig.c_m, ig.c_n, ig.c_o, ig.c_p, ig.c_q, ig.c_r
     );
     println!(
-        "force convergence over {} states: sections needed for a total-force RMSE under {}% of the finest's RMS:",
+        "force convergence over {} {} states: sections needed for a total-force RMSE under {}% of the finest's RMS:",
         traj.len(),
+        summary.trajectory,
         100.0 * args.threshold
     );
-    for n in &summary.needed {
-        match (n.resolution, n.stations) {
-            (Some(r), Some(s)) => println!(
-                "  {}: {} {} ({} stations per pass at most)",
-                n.quadrature,
-                r,
-                if n.quadrature == "gauss" {
-                    "nodes per piece"
-                } else {
-                    "sections"
-                },
-                s
-            ),
-            _ => println!("  {}: none of the listed resolutions", n.quadrature),
+    let unit = |q: &str| {
+        if q == "gauss" {
+            "nodes per piece"
+        } else {
+            "sections"
         }
+    };
+    let show = |q: &str, v: Option<usize>, st: Option<usize>| match (v, st) {
+        (Some(r), Some(s)) => format!("{r} {} ({s} stations per pass at most)", unit(q)),
+        _ => "none below the finest listed".to_owned(),
+    };
+    for n in &summary.needed {
+        println!(
+            "  {}: {} against its finest; {} against the converged total",
+            n.quadrature,
+            show(n.quadrature, n.resolution, n.stations),
+            show(
+                n.quadrature,
+                n.resolution_vs_converged,
+                n.stations_vs_converged
+            )
+        );
     }
     println!("wrote {}", out.display());
     Ok(())

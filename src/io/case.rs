@@ -114,8 +114,10 @@ pub enum QuadratureKind {
     Gauss,
 }
 
-/// Default Gauss–Legendre nodes per smooth piece: total force within 10⁻⁸ of converged at
-/// the presets' calm attitudes and within 10⁻⁶ in steep waves (see tests/issue_5_*).
+/// Default Gauss–Legendre nodes per smooth piece. Against 32 nodes per piece (converged to
+/// round-off), 10 put the total force of models J, B and M within 2·10⁻¹⁰ at their calm
+/// attitudes and within 3·10⁻⁶ in steep short waves (H/B 0.333, λ/L 2); rk4 keeps its 4th
+/// order with it (tests/issue_5_time_order.rs).
 pub const DEFAULT_NODES_PER_PIECE: usize = 10;
 /// Default relative and absolute tolerances of the adaptive integrator (state units: m, rad,
 /// m/s, rad/s).

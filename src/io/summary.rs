@@ -46,7 +46,9 @@ impl RunSummary {
             rejected_steps: result.march.rejected_steps,
             rhs_evaluations: result.march.rhs_evaluations,
             diagnostic_evaluations: result.march.diagnostic_evaluations,
-            station_evaluations_per_s: (evals as f64 * result.case.numerics.sections as f64)
+            // Stations per pass: the strips, or the Gauss rule's nominal two pieces.
+            station_evaluations_per_s: (evals as f64
+                * crate::run::model_of(&result.case).quadrature.nodes() as f64)
                 / result.wall_time_s.max(1e-9),
         }
     }

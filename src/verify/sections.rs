@@ -171,6 +171,30 @@ pub fn trajectory(
 /// A resolution list and how to make its quadrature.
 type ResolutionGroup<'a> = (&'a [usize], fn(usize) -> QuadratureChoice);
 
+/// States with the hull held captive at its calm running attitude (no motion) while the wave
+/// passes at full height: `periods` encounter periods ending at the case's duration, about
+/// `per_period` samples each (in calm water the attitude alone). A trajectory that exists even
+/// where the free run leaves the water.
+pub fn captive_trajectory(
+    case: &Case,
+    periods: usize,
+    per_period: usize,
+) -> Result<Vec<(f64, State)>, RunError> {
+    let (_, y) = state_at(case, None)?;
+    let Wave::Regular(w) = case.wave else {
+        return Ok(vec![(0.0, y)]);
+    };
+    let period = w.encounter_period_s(case.speed_m_s);
+    let n = periods * per_period.max(1);
+    let end = case
+        .numerics
+        .duration_s
+        .max(case.numerics.ramp_s + periods as f64 * period);
+    Ok((0..=n)
+        .map(|k| (end - (n - k) as f64 * period / per_period.max(1) as f64, y))
+        .collect())
+}
+
 /// One row of force_convergence.csv.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ForceConvergenceRow {
@@ -278,23 +302,79 @@ pub fn force_convergence(
     rows
 }
 
-/// The smallest resolution of `quadrature` from which on every listed resolution has a
-/// relative total-force RMSE at most `threshold`, with its most stations per pass.
+/// The smallest resolution of `quadrature` from which on every listed resolution below the
+/// finest has a relative total-force RMSE at most `threshold` (against the finest of its own
+/// list, or with `vs_converged` against the converged total), with its most stations per pass.
+/// `None` when not even the resolution next to the finest meets it (the finest, being the
+/// reference, always would).
 pub fn sections_needed(
     rows: &[ForceConvergenceRow],
     quadrature: &str,
     threshold: f64,
+    vs_converged: bool,
 ) -> Option<(usize, usize)> {
     let mut mine: Vec<&ForceConvergenceRow> =
         rows.iter().filter(|r| r.quadrature == quadrature).collect();
     mine.sort_by_key(|r| r.sections);
+    if !vs_converged {
+        mine.pop();
+    }
     let mut answer = None;
     for r in mine.iter().rev() {
-        if r.relative_rmse_total_force <= threshold {
+        let rel = if vs_converged {
+            r.relative_rmse_vs_converged
+        } else {
+            r.relative_rmse_total_force
+        };
+        if rel <= threshold {
             answer = Some((r.sections, r.max_stations));
         } else {
             break;
         }
     }
     answer
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(quadrature: &'static str, sections: usize, rel: f64, conv: f64) -> ForceConvergenceRow {
+        ForceConvergenceRow {
+            quadrature,
+            sections,
+            max_stations: 2 * sections,
+            rmse_total_force: rel,
+            relative_rmse_total_force: rel,
+            relative_rmse_vs_converged: conv,
+            rmse_c_e: 0.0,
+            rmse_c_f: 0.0,
+            mean_total_force: 1.0,
+        }
+    }
+
+    #[test]
+    fn sections_needed_is_where_every_finer_count_stays_under_the_threshold() {
+        // 40 meets it but 80 does not: the answer is 120, from which on all do. The finest
+        // (200, the reference, 0) never counts on its own.
+        let rows = [
+            row("uniform", 40, 5e-4, 5e-4),
+            row("uniform", 80, 2e-3, 2e-3),
+            row("uniform", 120, 9e-4, 9e-4),
+            row("uniform", 160, 8e-4, 2e-3),
+            row("uniform", 200, 0.0, 1e-3),
+            row("gauss", 4, 2e-3, 2e-3),
+            row("gauss", 8, 0.0, 0.0),
+        ];
+        assert_eq!(
+            sections_needed(&rows, "uniform", 1e-3, false),
+            Some((120, 240))
+        );
+        assert_eq!(sections_needed(&rows, "gauss", 1e-3, false), None);
+        assert_eq!(
+            sections_needed(&rows, "uniform", 1e-3, true),
+            Some((200, 400))
+        );
+        assert_eq!(sections_needed(&rows, "gauss", 1e-3, true), Some((8, 16)));
+    }
 }
