@@ -25,16 +25,23 @@
 //! | [`simulate`] | a time-marched run: ramp, history, divergence checks |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`analysis`] | peaks, statistics, steady state, RMSE |
+//! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`io`] | case files, presets, output files, plots |
+//! | [`reference`] | embedded reference data (Fridsma 1969, Zarnick 1978) with provenance |
+//! | [`rao`] | regular-wave sweeps over λ/L and H/B (RAOs, phases, accelerations) |
+//! | [`validate`] | the validation report: calm water and regular waves against data |
 //! | [`verify`] | convergence over sections, time step and integrator; sectional distributions |
 
 pub mod analysis;
+pub mod calm;
 pub mod dynamics;
 pub mod equilibrium;
 pub mod hull;
 pub mod integrate;
 pub mod io;
 pub mod model;
+pub mod rao;
+pub mod reference;
 pub mod roots;
 pub mod run;
 pub mod savitsky;
@@ -42,6 +49,7 @@ pub mod simulate;
 pub mod strip;
 pub mod sweep;
 pub mod units;
+pub mod validate;
 pub mod verify;
 pub mod water;
 pub mod waves;

@@ -98,6 +98,9 @@ pub fn run(args: &ConvergeArgs) -> Result<()> {
             other => return Err(invalid("--quadrature", other, "uniform or gauss").into()),
         };
     }
+    // Every run marches the whole duration (no steady-state stop), so all share one window;
+    // without a duration the default is then the ramp plus 20 encounter periods.
+    file.numerics.steady_cycles = 0;
     let gauss = file.numerics.quadrature == QuadratureKind::Gauss;
     let resolutions = if !args.sections.is_empty() {
         args.sections.clone()

@@ -1,11 +1,14 @@
 //! Command-line definitions: one struct per subcommand, each with a short function that calls
 //! the library.
 
+pub mod calm;
 pub mod case_args;
 pub mod converge;
+pub mod rao;
 pub mod run;
 pub mod sections;
 pub mod study_args;
+pub mod validate;
 
 use clap::{Parser, Subcommand};
 
@@ -22,6 +25,15 @@ pub enum Command {
     /// Run one case: calm running attitude, then a time-marched run; writes history.csv and
     /// summary.json.
     Run(run::RunArgs),
+    /// Calm-water speed sweep: steady trim, CG rise and R_T/Δ beside Savitsky (1964), and
+    /// whether the calm run porpoises; writes calm.csv, plots and summary.json.
+    Calm(calm::CalmArgs),
+    /// Run a case over a grid of regular waves (λ/L, H/B); writes rao.csv and the seed's
+    /// Figs 16–19 plot with Fridsma's and Zarnick's points.
+    Rao(rao::RaoArgs),
+    /// The validation report: calm water and regular waves for models A, B, J, M against
+    /// Fridsma (1969), Zarnick (1978) and Savitsky (1964); writes report.html.
+    Validate(validate::ValidateArgs),
     /// Convergence over integrators × sections × time steps against the finest run (seed
     /// Figs 5, 6, 10–12, Table 2); writes converge.csv, table2.md, converge_summary.json, plots.
     Converge(converge::ConvergeArgs),

@@ -93,7 +93,10 @@ struct SectionsSummary {
 }
 
 pub fn run(args: &SectionsArgs) -> Result<()> {
-    let file = args.case.case_file()?;
+    let mut file = args.case.case_file()?;
+    // The trajectory is the case's run over its whole duration (no steady-state stop; without
+    // a duration, the ramp plus 20 encounter periods).
+    file.numerics.steady_cycles = 0;
     let case = file.resolve()?;
     for (field, list) in [
         ("--compare", &args.compare),
