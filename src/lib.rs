@@ -9,28 +9,35 @@
 //!
 //! ```text
 //! hull → waves → strip (sections, quadrature, integrals C_A…C_R) → dynamics (2×2 solve,
-//! friction, right-hand side) → integrate (five fixed-step schemes) → equilibrium / simulate
-//! → analysis (statistics, RAO, convergence) → io (case files, presets, CSV/JSON, plots)
+//! friction, right-hand side) → integrate (fixed-step schemes, Dormand–Prince) → simulate
+//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end)
+//! → analysis (statistics, steady state, RMSE) → studies (calm, rao, verify, validate; sweep)
+//! → io (case files, presets, CSV/JSON, plots, report)
 //! ```
 //!
 //! | module | concept |
 //! |---|---|
 //! | [`units`] | unit conversions at the edges (degrees, knots, V/√L) |
+//! | [`water`] | density, viscosity, gravity |
 //! | [`hull`] | prismatic hard-chine geometry and mass properties |
-//! | [`waves`] | calm water and regular linear deep-water head waves |
-//! | [`strip`] | one section's kinematics and forces, station quadrature, force integrals |
-//! | [`dynamics`] | model options, friction, the added-mass matrix, the state derivative |
-//! | [`integrate`] | PCE, PCA, RK4, RKM, RKF behind one stepper |
-//! | [`equilibrium`] | steady calm-water running attitude and its stability |
-//! | [`simulate`] | a time-marched run: ramp, history, divergence checks |
+//! | [`waves`] | calm water, regular linear deep-water head waves, the amplitude ramp |
+//! | [`model`] | model options with MODEL.md's defaults |
+//! | [`strip`] | one section's kinematics and forces, transom factor, quadratures, C_A…C_R |
+//! | [`dynamics`] | friction, the 2×2 added-mass matrix, the equations of motion |
+//! | [`integrate`] | PCE, PCA, RK4, RKM, RKF fixed-step; adaptive Dormand–Prince; reference problems |
+//! | [`roots`] | bracketed scalar root finding |
+//! | [`simulate`] | time marching with divergence checks |
+//! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
+//! | [`run`] | one case end to end: rest, running attitude, wave run, steady response |
+//! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
-//! | [`analysis`] | peaks, statistics, steady state, RMSE |
+//! | [`sweep`] | parallel runs with progress and a resumable journal |
 //! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
-//! | [`io`] | case files, presets, output files, plots |
-//! | [`reference`] | embedded reference data (Fridsma 1969, Zarnick 1978) with provenance |
-//! | [`rao`] | regular-wave sweeps over λ/L and H/B (RAOs, phases, accelerations) |
-//! | [`validate`] | the validation report: calm water and regular waves against data |
+//! | [`rao`] | regular-wave sweeps over λ/L and H/B |
 //! | [`verify`] | convergence over sections, time step and integrator; sectional distributions |
+//! | [`validate`] | the validation report against Fridsma, Zarnick and Savitsky |
+//! | [`reference`] | embedded reference data with provenance |
+//! | [`io`] | case files, presets, output files, plots |
 
 pub mod analysis;
 pub mod calm;
