@@ -36,7 +36,7 @@
 //! | [`rao`] | regular-wave sweeps over λ/L and H/B |
 //! | [`verify`] | convergence over sections, time step and integrator; sectional distributions |
 //! | [`validate`] | the validation report against Fridsma, Zarnick and Savitsky |
-//! | [`reference`] | embedded reference data with provenance |
+//! | [`reference`](mod@reference) | embedded reference data with provenance |
 //! | [`io`] | case files, presets, output files, plots |
 
 pub mod analysis;

@@ -1,7 +1,7 @@
 //! One case end to end: the hull at rest, the steady calm running attitude and its stability,
 //! then (in waves) a time-marched run from that attitude with the amplitude ramped in, its
 //! history and its steady response. A wave run stops once its response is steady (see
-//! [`response`]) or at its maximum duration.
+//! `run::response`) or at its maximum duration.
 
 mod response;
 #[cfg(test)]

@@ -49,7 +49,7 @@ impl From<&PorpoisingSettings> for PorpoisingSettingsOut {
 pub struct CalmSummary {
     pub version: &'static str,
     pub command: &'static str,
-    /// The case file after command-line overrides (its [speed] is replaced by the sweep).
+    /// The case file after command-line overrides (its `[speed]` table is replaced by the sweep).
     pub case: CaseFile,
     /// Which particulars: seed-table-1, fridsma-r1275 or case-file.
     pub particulars: String,
