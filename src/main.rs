@@ -17,6 +17,8 @@ fn main() -> ExitCode {
         Command::Calm(args) => cli::calm::run(args),
         Command::Rao(args) => cli::rao::run(args),
         Command::Validate(args) => cli::validate::run(args),
+        Command::Converge(args) => cli::converge::run(args),
+        Command::Sections(args) => cli::sections::run(args),
         Command::Presets { name } => presets_command(name.as_deref()),
     };
     match result {

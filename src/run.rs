@@ -1,7 +1,7 @@
 //! One case end to end: the hull at rest, the steady calm running attitude and its stability,
 //! then (in waves) a time-marched run from that attitude with the amplitude ramped in, its
 //! history and its steady response. A wave run stops once its response is steady (see
-//! [`response`]) or at its maximum duration.
+//! `run::response`) or at its maximum duration.
 
 mod response;
 #[cfg(test)]
@@ -21,7 +21,7 @@ use crate::equilibrium::{
 };
 use crate::io::case::Case;
 use crate::model::ModelOptions;
-use crate::simulate::{MarchError, MarchStats, march};
+use crate::simulate::{MarchError, MarchStats, march_with};
 use crate::waves::Wave;
 use serde::Serialize;
 use std::ops::ControlFlow;
@@ -113,28 +113,28 @@ pub struct RunResult {
     pub wall_time_s: f64,
 }
 
-/// The model of a case.
+/// The model of a case, with the case's quadrature.
 pub fn model_of(case: &Case) -> PlaningModel {
-    PlaningModel::new(
+    PlaningModel::with_quadrature(
         case.hull,
         case.water,
         case.speed_m_s,
         case.wave,
         case.model,
-        case.numerics.sections,
+        case.numerics.quadrature,
         case.numerics.ramp_s,
     )
 }
 
 /// The hull floating at rest: hydrostatic options, zero speed.
 pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
-    let rest = PlaningModel::new(
+    let rest = PlaningModel::with_quadrature(
         case.hull,
         case.water,
         0.0,
         Wave::Calm,
         ModelOptions::hydrostatic(),
-        case.numerics.sections,
+        case.numerics.quadrature,
         0.0,
     );
     steady_attitude(&rest)
@@ -253,7 +253,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
     let mut tracking_error = None;
     let envelope = Envelope::default();
     let mut outside = None;
-    let (y_end, stats) = march(&mut model, n.integrator, n.dt_s, 0.0, y0, steps, |s| {
+    let (y_end, stats) = march_with(&mut model, &n.stepping(), 0.0, y0, steps, |s| {
         let e: &Evaluation = s.evaluation;
         let y = s.state;
         let cg_up = -e.z_ddot_m_s2 / g;

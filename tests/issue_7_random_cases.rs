@@ -142,6 +142,7 @@ fn error_class(e: &RunError) -> String {
         MarchError::NonFinite { .. } => "non-finite state",
         MarchError::TrimDiverged { .. } => "trim diverged",
         MarchError::LeftWater { .. } => "left the water",
+        MarchError::Adaptive { .. } => "adaptive step failed",
     };
     match e {
         RunError::Equilibrium(EquilibriumError::NoTrimBalance { .. }) => {
