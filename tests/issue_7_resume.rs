@@ -1,8 +1,9 @@
-//! Issue 7, item 3: interrupted sweeps. A real `planing calm` and a real `planing rao` are
-//! started as child processes, killed once a few runs are in their journal (SIGKILL, and
+//! Issue 7, item 3: interrupted sweeps. A real `planing calm`, `planing rao` and
+//! `planing converge` are started as child processes, killed once a few runs are in their journal (SIGKILL, and
 //! separately SIGINT), and resumed with `--resume`. The resumed sweep must run only what is
 //! missing (the journal ends with exactly one record per run) and write a CSV equal byte for
-//! byte to that of an uninterrupted sweep. A kill can also cut a journal line short: the
+//! byte to that of an uninterrupted sweep (converge.csv: every column but its two wall-time
+//! ones, which differ between any two sweeps). A kill can also cut a journal line short: the
 //! SIGKILL cases append such a partial line before resuming.
 //!
 //! SIGINT stops a sweep cleanly: the runs in flight finish and are journaled, no result file is
@@ -33,6 +34,9 @@ struct Sweep {
     csv: &'static str,
     journal: &'static str,
     runs: usize,
+    /// Columns holding wall times, which no two sweeps share, resumed or not: left out of the
+    /// comparison (every other column must match exactly).
+    timing_columns: &'static [&'static str],
 }
 
 /// 16 speeds of preset B in calm water, 20 s calm marches at 0.5 ms with 60 stations.
@@ -51,6 +55,7 @@ const CALM: Sweep = Sweep {
     csv: "calm.csv",
     journal: "calm-journal.jsonl",
     runs: 16,
+    timing_columns: &[],
 };
 
 /// 12 wavelengths of preset B at H/B 0.111, 0.4 ms steps with 50 stations.
@@ -71,6 +76,29 @@ const RAO: Sweep = Sweep {
     csv: "rao.csv",
     journal: "rao.journal.jsonl",
     runs: 12,
+    timing_columns: &[],
+};
+
+/// 18 convergence runs of preset B (2 section counts × 3 steps × 3 integrators, 4 s each).
+/// converge.csv reports each run's wall time and the cost relative to the cheapest run.
+const CONVERGE: Sweep = Sweep {
+    args: &[
+        "converge",
+        "--preset",
+        "fridsma-b",
+        "--duration",
+        "4",
+        "--sections",
+        "60,80",
+        "--dt",
+        "0.001,0.0005,0.00025",
+        "--integrators",
+        "pce,rk4,rkf",
+    ],
+    csv: "converge.csv",
+    journal: "converge.journal.jsonl",
+    runs: 18,
+    timing_columns: &["wall_time_s", "relative_cost"],
 };
 
 fn command(s: &Sweep, out: &Path, resume: bool) -> Command {
@@ -129,7 +157,7 @@ fn resume_and_compare(s: &Sweep, dir: &Path, before: usize, reference_csv: &[u8]
     run_to_end(s, dir, true);
     let csv = std::fs::read(dir.join(s.csv)).unwrap();
     assert!(
-        csv == reference_csv,
+        without_timings(&csv, s.timing_columns) == without_timings(reference_csv, s.timing_columns),
         "{:?}: resumed CSV differs from the uninterrupted one",
         s.args
     );
@@ -201,6 +229,38 @@ fn sigint_then_resume(s: &Sweep, root: &Path, reference_csv: &[u8]) {
     resume_and_compare(s, &dir, before, reference_csv);
 }
 
+/// The CSV's bytes, or (with timing columns) its records without those columns.
+fn without_timings(csv: &[u8], timing: &[&str]) -> Vec<Vec<String>> {
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_reader(csv);
+    let rows: Vec<Vec<String>> = r
+        .records()
+        .map(|rec| rec.unwrap().iter().map(str::to_owned).collect())
+        .collect();
+    if timing.is_empty() {
+        return vec![vec![String::from_utf8_lossy(csv).into_owned()]];
+    }
+    let keep: Vec<bool> = rows[0]
+        .iter()
+        .map(|h| !timing.contains(&h.as_str()))
+        .collect();
+    assert_eq!(
+        keep.iter().filter(|k| !**k).count(),
+        timing.len(),
+        "timing columns {timing:?} not all in the header {:?}",
+        rows[0]
+    );
+    rows.into_iter()
+        .map(|row| {
+            row.into_iter()
+                .zip(&keep)
+                .filter_map(|(v, &k)| k.then_some(v))
+                .collect()
+        })
+        .collect()
+}
+
 fn tempdir() -> PathBuf {
     let d = tempfile::tempdir().unwrap();
     d.keep()
@@ -221,5 +281,14 @@ fn rao_sweep_killed_or_interrupted_resumes_to_the_same_csv() {
     let reference_csv = reference(&RAO, &root);
     sigkill_then_resume(&RAO, &root, &reference_csv);
     sigint_then_resume(&RAO, &root, &reference_csv);
+    std::fs::remove_dir_all(&root).unwrap();
+}
+
+#[test]
+fn converge_sweep_killed_or_interrupted_resumes_to_the_same_csv() {
+    let root = tempdir();
+    let reference_csv = reference(&CONVERGE, &root);
+    sigkill_then_resume(&CONVERGE, &root, &reference_csv);
+    sigint_then_resume(&CONVERGE, &root, &reference_csv);
     std::fs::remove_dir_all(&root).unwrap();
 }
