@@ -7,6 +7,7 @@ use clap::Parser;
 use cli::{Cli, Command};
 use planing::io::case::CaseError;
 use planing::io::presets;
+use planing::sweep::interrupt;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -16,6 +17,8 @@ fn main() -> ExitCode {
         Command::Calm(args) => cli::calm::run(args),
         Command::Rao(args) => cli::rao::run(args),
         Command::Validate(args) => cli::validate::run(args),
+        Command::Converge(args) => cli::converge::run(args),
+        Command::Sections(args) => cli::sections::run(args),
         Command::Presets { name } => presets_command(name.as_deref()),
     };
     match result {
@@ -24,6 +27,10 @@ fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             if e.downcast_ref::<CaseError>().is_some() {
                 ExitCode::from(2)
+            } else if interrupt::requested() {
+                // A sweep stopped by SIGINT/SIGTERM (its error says how to resume): 128 + SIGINT,
+                // as a shell reports a process stopped by Ctrl-C.
+                ExitCode::from(130)
             } else {
                 ExitCode::from(1)
             }

@@ -1,7 +1,7 @@
 //! One case end to end: the hull at rest, the steady calm running attitude and its stability,
 //! then (in waves) a time-marched run from that attitude with the amplitude ramped in, its
 //! history and its steady response. A wave run stops once its response is steady (see
-//! [`response`]) or at its maximum duration.
+//! `run::response`) or at its maximum duration.
 
 mod response;
 #[cfg(test)]
@@ -14,13 +14,14 @@ pub use response::{
 
 use crate::analysis::{AnalysisError, SteadyCriterion};
 use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::{
     EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
     running_attitude, steady_attitude,
 };
 use crate::io::case::Case;
 use crate::model::ModelOptions;
-use crate::simulate::{MarchError, MarchStats, march};
+use crate::simulate::{MarchError, MarchStats, march_with};
 use crate::waves::Wave;
 use serde::Serialize;
 use std::ops::ControlFlow;
@@ -35,6 +36,8 @@ pub enum RunError {
     Rest(EquilibriumError),
     #[error(transparent)]
     March(#[from] MarchError),
+    #[error(transparent)]
+    OutOfEnvelope(#[from] OutOfEnvelope),
     #[error("response analysis: {0}")]
     Analysis(#[from] AnalysisError),
     #[error("wave response after {duration_s:.2} s: {source}")]
@@ -110,28 +113,28 @@ pub struct RunResult {
     pub wall_time_s: f64,
 }
 
-/// The model of a case.
+/// The model of a case, with the case's quadrature.
 pub fn model_of(case: &Case) -> PlaningModel {
-    PlaningModel::new(
+    PlaningModel::with_quadrature(
         case.hull,
         case.water,
         case.speed_m_s,
         case.wave,
         case.model,
-        case.numerics.sections,
+        case.numerics.quadrature,
         case.numerics.ramp_s,
     )
 }
 
 /// The hull floating at rest: hydrostatic options, zero speed.
 pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
-    let rest = PlaningModel::new(
+    let rest = PlaningModel::with_quadrature(
         case.hull,
         case.water,
         0.0,
         Wave::Calm,
         ModelOptions::hydrostatic(),
-        case.numerics.sections,
+        case.numerics.quadrature,
         0.0,
     );
     steady_attitude(&rest)
@@ -248,7 +251,9 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         }
     };
     let mut tracking_error = None;
-    let (_, stats) = march(&mut model, n.integrator, n.dt_s, 0.0, y0, steps, |s| {
+    let envelope = Envelope::default();
+    let mut outside = None;
+    let (y_end, stats) = march_with(&mut model, &n.stepping(), 0.0, y0, steps, |s| {
         let e: &Evaluation = s.evaluation;
         let y = s.state;
         let cg_up = -e.z_ddot_m_s2 / g;
@@ -260,6 +265,10 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
                 crate::waves::ramp(s.t_s, ramp_s),
             )
             .elevation_m;
+        if let Err(e) = envelope.check_sample(s.t_s, y, cg_up, bow_up) {
+            outside = Some(e);
+            return ControlFlow::Break(());
+        }
         signals.t_s.push(s.t_s);
         signals.heave_up_m.push(z_eq - y[HEAVE]);
         signals.pitch_rad.push(y[PITCH]);
@@ -298,6 +307,9 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         }
         ControlFlow::Continue(())
     })?;
+    if let Some(e) = outside {
+        return Err(e.into());
+    }
     if let Some(err) = tracking_error {
         return Err(err.into());
     }
@@ -308,6 +320,10 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
             duration_s: n.duration_s,
             source,
         })?;
+    if let Some(r) = &response {
+        let t_end = signals.t_s.last().copied().unwrap_or(0.0);
+        envelope.check_raos(r.heave_rao, r.pitch_rao, t_end, &y_end)?;
+    }
     Ok(RunResult {
         case: case.clone(),
         equilibrium: report,

@@ -3,8 +3,11 @@
 
 pub mod calm;
 pub mod case_args;
+pub mod converge;
 pub mod rao;
 pub mod run;
+pub mod sections;
+pub mod study_args;
 pub mod validate;
 
 use clap::{Parser, Subcommand};
@@ -31,6 +34,12 @@ pub enum Command {
     /// The validation report: calm water and regular waves for models A, B, J, M against
     /// Fridsma (1969), Zarnick (1978) and Savitsky (1964); writes report.html.
     Validate(validate::ValidateArgs),
+    /// Convergence over integrators × sections × time steps against the finest run (seed
+    /// Figs 5, 6, 10–12, Table 2); writes converge.csv, table2.md, converge_summary.json, plots.
+    Converge(converge::ConvergeArgs),
+    /// Sectional forces and added mass along the length at one instant (seed Figs 1, 9), the
+    /// integrals C_A…C_R, and force convergence over sections (Figs 7–8).
+    Sections(sections::SectionsArgs),
     /// List the built-in presets, or print one as a case file.
     Presets {
         /// Print this preset as TOML.

@@ -2,9 +2,13 @@
 //! runs. Every table is read with `deny_unknown_fields`, so a misspelt key is an error. Degrees
 //! and V/√L exist only here, at the edge; the resolved [`Case`] is SI with radians.
 
+use crate::equilibrium::PorpoisingSettings;
 use crate::hull::PrismaticHull;
-use crate::integrate::Scheme;
+use crate::integrate::{AdaptiveSettings, Scheme};
 use crate::model::{AddedMassCoefficient, ModelOptions};
+use crate::simulate::Stepping;
+use crate::strip::QuadratureChoice;
+use crate::strip::gauss_legendre::MAX_NODES;
 use crate::units;
 use crate::water::Water;
 use crate::waves::{RegularWave, Wave};
@@ -15,6 +19,13 @@ use std::path::{Path, PathBuf};
 pub const MAX_WAVE_STEEPNESS: f64 = 1.0 / 7.0;
 /// Fewest stations accepted.
 pub const MIN_SECTIONS: usize = 2;
+/// Most stations accepted: ten times the seed's largest force study (1000 stations), far past
+/// where uniform strips stop changing the answer; more only spends memory and time.
+pub const MAX_SECTIONS: usize = 10_000;
+/// Most time steps one march may take (the run, or the 20 s calm stability march). Every step's
+/// signals are kept for the analysis (six f64 each), so this bounds a run's memory to about
+/// 0.5 GB and its wall time by its own settings, whatever the case file says.
+pub const MAX_STEPS: f64 = 1.0e7;
 /// Default maximum duration in waves with steady-state detection on, in encounter periods after
 /// the ramp: the run normally stops much earlier, once steady.
 pub const MAX_STEADY_PERIODS: f64 = 100.0;
@@ -104,13 +115,49 @@ pub struct WaveSpec {
     pub length_over_hull: Option<f64>,
 }
 
+/// `[numerics] quadrature`: how the sectional forces are integrated along the keel.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum QuadratureKind {
+    /// The seed's uniform strips (`sections` stations). Default.
+    #[default]
+    Uniform,
+    /// Keel entry and chine wetting located per instant, Gauss–Legendre on each smooth piece
+    /// (`nodes_per_piece` nodes each).
+    Gauss,
+}
+
+/// Default Gauss–Legendre nodes per smooth piece. Against 32 nodes per piece (converged to
+/// round-off), 10 put the total force of models J, B and M within 2·10⁻¹⁰ at their calm
+/// attitudes and within 3·10⁻⁶ in steep short waves (H/B 0.333, λ/L 2); rk4 keeps its 4th
+/// order with it (tests/issue_5_time_order.rs).
+pub const DEFAULT_NODES_PER_PIECE: usize = 10;
+/// Default relative and absolute tolerances of the adaptive integrator (state units: m, rad,
+/// m/s, rad/s).
+pub const DEFAULT_RTOL: f64 = 1e-6;
+pub const DEFAULT_ATOL: f64 = 1e-8;
+
+fn is_uniform(q: &QuadratureKind) -> bool {
+    *q == QuadratureKind::Uniform
+}
+fn is_default_nodes(n: &usize) -> bool {
+    *n == DEFAULT_NODES_PER_PIECE
+}
+fn is_default_rtol(v: &f64) -> bool {
+    *v == DEFAULT_RTOL
+}
+fn is_default_atol(v: &f64) -> bool {
+    *v == DEFAULT_ATOL
+}
+
 /// `[numerics]`, every key optional.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct NumericsSpec {
-    /// `pce`, `pca`, `rk4` (default), `rkm`, `rkf`.
+    /// `pce`, `pca`, `rk4` (default), `rkm`, `rkf`, or `dopri` (adaptive Dormand–Prince 5(4)).
     pub integrator: Scheme,
-    /// Time step (s); default 0.001 (the seed: RK methods converge below 0.002 s).
+    /// Time step (s); default 0.001 (the seed: RK methods converge below 0.002 s). With
+    /// `dopri` the interval at which the history is sampled (and the first step tried).
     pub dt_s: f64,
     /// Simulated time (s); default 10 s calm, or the ramp plus 20 encounter periods in waves.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -127,6 +174,18 @@ pub struct NumericsSpec {
     pub steady_cycles: usize,
     /// Relative tolerance of the steady-state test (default 0.005 = 0.5 %).
     pub steady_tolerance: f64,
+    /// `"uniform"` (default, the seed's strips) or `"gauss"`.
+    #[serde(skip_serializing_if = "is_uniform")]
+    pub quadrature: QuadratureKind,
+    /// Gauss–Legendre nodes per smooth piece with `quadrature = "gauss"` (1 to 64).
+    #[serde(skip_serializing_if = "is_default_nodes")]
+    pub nodes_per_piece: usize,
+    /// Relative tolerance of `dopri` per state component, in [1e-13, 1).
+    #[serde(skip_serializing_if = "is_default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance of `dopri` per state component (m, rad, m/s, rad/s), > 0.
+    #[serde(skip_serializing_if = "is_default_atol")]
+    pub atol: f64,
 }
 
 impl Default for NumericsSpec {
@@ -140,6 +199,10 @@ impl Default for NumericsSpec {
             ramp_periods: 3.0,
             steady_cycles: 5,
             steady_tolerance: 0.005,
+            quadrature: QuadratureKind::Uniform,
+            nodes_per_piece: DEFAULT_NODES_PER_PIECE,
+            rtol: DEFAULT_RTOL,
+            atol: DEFAULT_ATOL,
         }
     }
 }
@@ -179,6 +242,34 @@ pub struct Numerics {
     /// Steady-state stop: K cycles (0 = off) and relative tolerance.
     pub steady_cycles: usize,
     pub steady_tolerance: f64,
+    /// The quadrature along the keel with its resolution.
+    pub quadrature: QuadratureChoice,
+    /// Settings of the adaptive integrator (used when `integrator` is `dopri`).
+    pub adaptive: AdaptiveSettings,
+}
+
+/// Largest step the adaptive integrator may take (s): a tenth of a second keeps several steps
+/// in the shortest encounter periods of a planing model.
+pub const ADAPTIVE_DT_MAX_S: f64 = 0.1;
+/// Smallest step it may ask for before giving up (s).
+pub const ADAPTIVE_DT_MIN_S: f64 = 1e-10;
+
+impl Numerics {
+    /// How the time march advances: the fixed-step scheme at `dt_s`, or `dopri` with error
+    /// control sampled every `dt_s`.
+    pub fn stepping(&self) -> Stepping {
+        if self.integrator.is_adaptive() {
+            Stepping::Adaptive {
+                settings: self.adaptive,
+                sample_dt_s: self.dt_s,
+            }
+        } else {
+            Stepping::Fixed {
+                scheme: self.integrator,
+                dt_s: self.dt_s,
+            }
+        }
+    }
 }
 
 /// A validated case in SI units and radians, ready to run.
@@ -219,7 +310,7 @@ impl CaseFile {
     pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
         toml::from_str(text).map_err(|e| CaseError::Parse {
             path: path.to_owned(),
-            message: e.to_string(),
+            message: printable(&e.to_string()),
         })
     }
 
@@ -230,6 +321,9 @@ impl CaseFile {
 
     /// Validate every value and resolve the case to SI.
     pub fn resolve(&self) -> Result<Case, CaseError> {
+        if let Some(name) = &self.name {
+            check_name(name)?;
+        }
         let w = &self.water;
         positive("water.density_kg_m3", w.density_kg_m3)?;
         positive("water.kinematic_viscosity_m2_s", w.kinematic_viscosity_m2_s)?;
@@ -275,6 +369,31 @@ impl CaseFile {
                 ));
             }
         };
+        let mass_field = if h.mass_kg.is_some() {
+            "hull.mass_kg"
+        } else {
+            "hull.displacement_m3"
+        };
+        let given_mass = h.mass_kg.or(h.displacement_m3).unwrap_or(mass_kg);
+        derived_positive(mass_field, given_mass, mass_kg, "mass M in kg")?;
+        derived_positive(
+            mass_field,
+            given_mass,
+            mass_kg * w.gravity_m_s2,
+            "weight M g",
+        )?;
+        derived_positive(
+            "hull.gyradius_m",
+            h.gyradius_m,
+            mass_kg * h.gyradius_m * h.gyradius_m,
+            "pitch inertia M k²",
+        )?;
+        derived_positive(
+            "hull.deadrise_deg",
+            h.deadrise_deg,
+            h.deadrise_deg.to_radians(),
+            "angle in radians",
+        )?;
         let hull = PrismaticHull {
             length_m: h.length_m,
             beam_m: h.beam_m,
@@ -310,6 +429,12 @@ impl CaseFile {
                 ));
             }
         };
+        let (speed_field, given_speed) = match (s.speed_m_s, s.v_over_sqrt_l) {
+            (Some(v), _) => ("speed.speed_m_s", v),
+            (None, Some(r)) => ("speed.v_over_sqrt_l", r),
+            (None, None) => ("speed.beam_froude", s.beam_froude.unwrap_or(speed_m_s)),
+        };
+        derived_positive(speed_field, given_speed, speed_m_s, "speed in m/s")?;
 
         let wave = match &self.wave {
             None => Wave::Calm,
@@ -346,7 +471,34 @@ impl CaseFile {
                         "H/λ at most 1/7 = 0.1429 (breaking limit)",
                     ));
                 }
-                Wave::Regular(RegularWave::new(height_m, length_m, w.gravity_m_s2))
+                let (h_field, h_given) = match ws.height_m {
+                    Some(hm) => ("wave.height_m", hm),
+                    None => (
+                        "wave.height_over_beam",
+                        ws.height_over_beam.unwrap_or(height_m),
+                    ),
+                };
+                derived_positive(h_field, h_given, 0.5 * height_m, "amplitude H/2 in m")?;
+                let (l_field, l_given) = match ws.length_m {
+                    Some(l) => ("wave.length_m", l),
+                    None => (
+                        "wave.length_over_hull",
+                        ws.length_over_hull.unwrap_or(length_m),
+                    ),
+                };
+                derived_positive(l_field, l_given, length_m, "length in m")?;
+                let rw = RegularWave::new(height_m, length_m, w.gravity_m_s2);
+                let period_s = rw.encounter_period_s(speed_m_s);
+                if !(period_s.is_finite() && period_s > 0.0) {
+                    return Err(CaseError::invalid(
+                        "wave.length_m",
+                        length_m,
+                        format!(
+                            "a length whose encounter period is finite and > 0 (got {period_s} s)"
+                        ),
+                    ));
+                }
+                Wave::Regular(rw)
             }
         };
 
@@ -359,6 +511,13 @@ impl CaseFile {
                 format!("at least {MIN_SECTIONS}"),
             ));
         }
+        if n.sections > MAX_SECTIONS {
+            return Err(CaseError::invalid(
+                "numerics.sections",
+                n.sections,
+                format!("at most {MAX_SECTIONS} (memory and time grow with every station)"),
+            ));
+        }
         positive("numerics.output_interval_s", n.output_interval_s)?;
         if !(n.ramp_periods >= 0.0 && n.ramp_periods.is_finite()) {
             return Err(CaseError::invalid(
@@ -369,6 +528,13 @@ impl CaseFile {
         }
         let period_s = wave.regular().map(|rw| rw.encounter_period_s(speed_m_s));
         let ramp_s = period_s.map_or(0.0, |p| n.ramp_periods * p);
+        if !ramp_s.is_finite() {
+            return Err(CaseError::invalid(
+                "numerics.ramp_periods",
+                n.ramp_periods,
+                format!("a number whose ramp, ramp_periods × T_e, is finite (got {ramp_s} s)"),
+            ));
+        }
         positive("numerics.steady_tolerance", n.steady_tolerance)?;
         let run_periods = if n.steady_cycles > 0 {
             MAX_STEADY_PERIODS
@@ -386,7 +552,58 @@ impl CaseFile {
                 format!("at most numerics.duration_s = {duration_s}"),
             ));
         }
+        // The longest march of the run: its own, or the calm stability march.
+        let stability_s = PorpoisingSettings::default().duration_s;
+        let longest_s = duration_s.max(stability_s);
+        let march_steps = longest_s / n.dt_s;
+        if march_steps.is_nan() || march_steps > MAX_STEPS {
+            return Err(CaseError::invalid(
+                "numerics.dt_s",
+                n.dt_s,
+                format!(
+                    "at least {:.3e} s: {longest_s} s (numerics.duration_s, or the {stability_s} s calm stability march) in steps of it would be {:.3e} steps, more than {MAX_STEPS:.0e}",
+                    longest_s / MAX_STEPS,
+                    longest_s / n.dt_s
+                ),
+            ));
+        }
         let output_every_steps = ((n.output_interval_s / n.dt_s).round() as u64).max(1);
+        let quadrature = match n.quadrature {
+            QuadratureKind::Uniform => QuadratureChoice::Uniform {
+                sections: n.sections,
+            },
+            QuadratureKind::Gauss => {
+                if !(1..=MAX_NODES).contains(&n.nodes_per_piece) {
+                    return Err(CaseError::invalid(
+                        "numerics.nodes_per_piece",
+                        n.nodes_per_piece,
+                        format!("1 to {MAX_NODES}"),
+                    ));
+                }
+                QuadratureChoice::Gauss {
+                    nodes_per_piece: n.nodes_per_piece,
+                }
+            }
+        };
+        let adaptive = AdaptiveSettings {
+            rtol: n.rtol,
+            atol: n.atol,
+            dt_initial_s: n.dt_s.clamp(ADAPTIVE_DT_MIN_S, ADAPTIVE_DT_MAX_S),
+            dt_min_s: ADAPTIVE_DT_MIN_S,
+            dt_max_s: ADAPTIVE_DT_MAX_S,
+        };
+        if let Err(crate::integrate::AdaptiveError::InvalidSetting {
+            field,
+            value,
+            allowed,
+        }) = adaptive.validate()
+        {
+            return Err(CaseError::invalid(
+                &format!("numerics.{field}"),
+                value,
+                allowed,
+            ));
+        }
 
         let m = &self.model;
         if let AddedMassCoefficient::Constant(c) = m.added_mass_coefficient {
@@ -416,6 +633,8 @@ impl CaseFile {
                 ramp_s,
                 steady_cycles: n.steady_cycles,
                 steady_tolerance: n.steady_tolerance,
+                quadrature,
+                adaptive,
             },
             model: *m,
         })
@@ -427,6 +646,60 @@ fn finite(field: &str, v: f64) -> Result<f64, CaseError> {
         Ok(v)
     } else {
         Err(CaseError::invalid(field, v, "a finite number"))
+    }
+}
+
+/// Longest case name accepted (bytes): it names the default output directory.
+pub const MAX_NAME_BYTES: usize = 100;
+
+/// The case name becomes a directory name (`out/<name>`): no path separators, no control
+/// characters, not empty, `.` or `..`, so a case file cannot send its output elsewhere.
+fn check_name(name: &str) -> Result<(), CaseError> {
+    let ok = !name.is_empty()
+        && name.len() <= MAX_NAME_BYTES
+        && name != "."
+        && name != ".."
+        && !name
+            .chars()
+            .any(|c| c == '/' || c == '\\' || c.is_control());
+    if ok {
+        Ok(())
+    } else {
+        Err(CaseError::invalid(
+            "name",
+            format!("{name:?}"),
+            format!(
+                "1 to {MAX_NAME_BYTES} bytes without '/', '\\' or control characters, not \".\" or \"..\""
+            ),
+        ))
+    }
+}
+
+/// `text` with control characters other than newline and tab escaped, so that an error message
+/// quoting a case file cannot drive the terminal it is printed on.
+fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() && c != '\n' && c != '\t' {
+                c.escape_unicode().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
+/// A quantity derived from `field` must stay finite and positive: a finite, positive input
+/// can still overflow to infinity or underflow to zero in a product (M = ρ∇, W = M g, M k², U).
+fn derived_positive(field: &str, value: f64, derived: f64, what: &str) -> Result<(), CaseError> {
+    if derived.is_finite() && derived > 0.0 {
+        Ok(())
+    } else {
+        Err(CaseError::invalid(
+            field,
+            value,
+            format!("a value whose {what} is finite and > 0 (got {derived})"),
+        ))
     }
 }
 

@@ -115,7 +115,6 @@ impl ForceIntegrals {
 /// other rule visits its nodes one at a time through [`integrate_by_node`].
 #[inline]
 pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> ForceIntegrals {
-    #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
     if let Quadrature::Uniform(strips) = quad {
         return integrate_uniform::<true>(inst, hull, strips);
     }
@@ -133,7 +132,6 @@ pub fn integrate_for_motion(
     hull: &PrismaticHull,
     quad: &Quadrature,
 ) -> ForceIntegrals {
-    #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
     if let Quadrature::Uniform(strips) = quad {
         return integrate_uniform::<false>(inst, hull, strips);
     }

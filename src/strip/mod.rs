@@ -4,8 +4,10 @@
 //! (`kernel.rs`, the same formulas station-parallel) on the widest instruction set the CPU has
 //! (`simd.rs`).
 
+pub mod gauss_legendre;
 pub mod integrals;
 mod kernel;
+pub mod pieces;
 pub mod quadrature;
 pub mod section;
 mod simd;
@@ -14,7 +16,8 @@ pub mod transom;
 pub use integrals::{
     ForceIntegrals, distribution, integrate, integrate_by_node, integrate_for_motion,
 };
-pub use quadrature::{Quadrature, UniformStrips};
+pub use pieces::GaussPieces;
+pub use quadrature::{Quadrature, QuadratureChoice, UniformStrips};
 pub use section::{Instant, SectionForces, section_forces};
 pub use simd::{SimdPath, simd_path};
 pub use transom::TransomCorrection;

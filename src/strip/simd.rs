@@ -164,7 +164,6 @@ mod tests {
                 if calm {
                     model.wave = Wave::Calm;
                 }
-                #[allow(irrefutable_let_patterns)] // other rules may join Quadrature
                 let Quadrature::Uniform(strips) = &model.quadrature else {
                     unreachable!("PlaningModel::new builds uniform strips")
                 };
