@@ -12,6 +12,7 @@ use planing::integrate::Scheme;
 use planing::io::presets::{preset, regular_wave};
 use planing::run::model_of;
 use planing::simulate::march;
+use planing::strip::QuadratureChoice;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::ops::ControlFlow;
@@ -91,9 +92,32 @@ fn a_right_hand_side_evaluation_allocates_nothing() {
 }
 
 #[test]
-fn a_march_allocates_nothing_per_step_under_every_scheme() {
+fn the_gauss_quadrature_allocates_nothing_either() {
+    // The piecewise Gauss–Legendre rule locates keel entry and chine wetting per instant; it
+    // must do so without a heap allocation too.
+    let (uniform, y) = preset_b(200, true);
+    let model = PlaningModel::with_quadrature(
+        uniform.hull,
+        uniform.water,
+        uniform.speed_m_s,
+        uniform.wave,
+        uniform.options,
+        QuadratureChoice::Gauss { nodes_per_piece: 8 },
+        uniform.ramp_s,
+    );
+    let (n, sum) = allocations_in(|| {
+        (0..100)
+            .map(|i| model.evaluate(0.01 * i as f64, &y).z_ddot_m_s2)
+            .sum::<f64>()
+    });
+    assert!(sum.is_finite());
+    assert_eq!(n, 0, "Gauss pieces: {n} allocations in 100 evaluations");
+}
+
+#[test]
+fn a_march_allocates_nothing_per_step_under_every_scheme_and_dopri() {
     let (mut model, y0) = preset_b(200, true);
-    for scheme in Scheme::ALL {
+    for scheme in Scheme::EVERY {
         let mut seen = 0u64;
         let (n, result) = allocations_in(|| {
             march(&mut model, scheme, 0.002, 0.0, y0, 500, |s| {
