@@ -20,6 +20,10 @@
 //!   factors, 1/cosθ, the linear parts of x_k, z_k, ẋ_k and ḋ) is formed once per evaluation,
 //!   and the constant factors of m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g)
 //!   multiply the sums once at the end instead of every station.
+//! - **Only what is asked.** `body::<false>` sums just the integrals the equations of motion
+//!   use (C_A, C_D, C_N, the known forces and moments, the wetted area and length), for an
+//!   integrator's stages; `body::<true>` sums all of C_A … C_R for diagnostics. The shared sums
+//!   are computed identically, so the accelerations agree bit for bit.
 //! - **Instruction sets.** `simd.rs` compiles [`body`] for the baseline, AVX2 and AVX-512F and
 //!   picks one at run time; no fused multiply–add is used, so every path gives bit-identical
 //!   results.
