@@ -1,6 +1,6 @@
-//! Issue 7, item 3: interrupted sweeps. A real `planing calm`, `planing rao` and
-//! `planing converge` are started as child processes, killed once a few runs are in their journal (SIGKILL, and
-//! separately SIGINT), and resumed with `--resume`. The resumed sweep must run only what is
+//! Issue 7, item 3: interrupted sweeps. A real `planing calm`, `planing rao`,
+//! `planing converge` and `planing validate` are started as child processes, killed once a
+//! few runs are in their journal (SIGKILL, and separately SIGINT), and resumed with `--resume`. The resumed sweep must run only what is
 //! missing (the journal ends with exactly one record per run) and write a CSV equal byte for
 //! byte to that of an uninterrupted sweep (converge.csv: every column but its two wall-time
 //! ones, which differ between any two sweeps). A kill can also cut a journal line short: the
@@ -99,6 +99,16 @@ const CONVERGE: Sweep = Sweep {
     journal: "converge.journal.jsonl",
     runs: 18,
     timing_columns: &["wall_time_s", "relative_cost"],
+};
+
+/// The validation suite at its default (accurate) numerics: 17 calm speeds, then 52 wave runs;
+/// killed during the wave runs. Each model's wave table must come out the same.
+const VALIDATE: Sweep = Sweep {
+    args: &["validate"],
+    csv: "waves-fridsma-b.csv",
+    journal: "waves.journal.jsonl",
+    runs: 52,
+    timing_columns: &[],
 };
 
 fn command(s: &Sweep, out: &Path, resume: bool) -> Command {
@@ -290,5 +300,29 @@ fn converge_sweep_killed_or_interrupted_resumes_to_the_same_csv() {
     let reference_csv = reference(&CONVERGE, &root);
     sigkill_then_resume(&CONVERGE, &root, &reference_csv);
     sigint_then_resume(&CONVERGE, &root, &reference_csv);
+    std::fs::remove_dir_all(&root).unwrap();
+}
+
+#[test]
+fn validate_killed_or_interrupted_resumes_to_the_same_tables() {
+    let root = tempdir();
+    let reference_csv = reference(&VALIDATE, &root);
+    sigkill_then_resume(&VALIDATE, &root, &reference_csv);
+    sigint_then_resume(&VALIDATE, &root, &reference_csv);
+    // Every other table of the report is the same too.
+    for table in [
+        "calm.csv",
+        "waves-fridsma-a.csv",
+        "waves-fridsma-j.csv",
+        "waves-fridsma-m.csv",
+    ] {
+        let whole = std::fs::read(root.join("whole").join(table)).unwrap();
+        for run in ["killed", "interrupted"] {
+            assert!(
+                std::fs::read(root.join(run).join(table)).unwrap() == whole,
+                "{run}/{table} differs"
+            );
+        }
+    }
     std::fs::remove_dir_all(&root).unwrap();
 }
