@@ -5,6 +5,7 @@
 use super::CalmRow;
 use super::measured::{MeasuredPoint, SOURCE};
 use crate::io::case::Case;
+use crate::io::plot::Figure as _;
 use crate::io::plot::{Chart, PlotError};
 use std::path::{Path, PathBuf};
 

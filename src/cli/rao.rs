@@ -4,6 +4,7 @@ use super::case_args::CaseArgs;
 use anyhow::Result;
 use clap::Args;
 use planing::io::output::{create_dir, write_csv};
+use planing::io::plot::Figure as _;
 use planing::rao::grid::parse_list;
 use planing::rao::plot::{Curve, rao_panel};
 use planing::rao::{RaoError, RaoStudy, RaoSweep, run_study};

@@ -3,6 +3,7 @@
 use anyhow::Result;
 use clap::Args;
 use planing::io::output::{create_dir, write_csv, write_json, write_text};
+use planing::io::plot::Figure as _;
 use planing::validate::report::{calm_panel, html, wave_panel};
 use planing::validate::{ACCURATE, QUICK, ValidateError, Validation, validate};
 use std::path::{Path, PathBuf};

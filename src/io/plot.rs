@@ -171,44 +171,6 @@ impl Chart {
         check_range("x_range", self.x_range)?;
         check_range("y_range", self.y_range)
     }
-
-    /// Render as an SVG document.
-    pub fn to_svg_string(&self) -> Result<String, PlotError> {
-        self.validate()?;
-        svg_string((self.width_px, self.height_px), |area| {
-            render::draw_chart(area, self)
-        })
-    }
-
-    /// Render to an RGB8 buffer (`width_px * height_px * 3` bytes, row-major).
-    pub fn to_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        self.validate()?;
-        rgb_buffer((self.width_px, self.height_px), |area| {
-            render::draw_chart(area, self)
-        })
-    }
-
-    /// Render as PNG bytes.
-    pub fn to_png_bytes(&self) -> Result<Vec<u8>, PlotError> {
-        encode_png((self.width_px, self.height_px), &self.to_rgb()?)
-    }
-
-    /// Write an SVG file atomically.
-    pub fn write_svg(&self, path: &Path) -> Result<(), PlotError> {
-        write_file(path, self.to_svg_string()?.as_bytes())
-    }
-
-    /// Write a PNG file atomically.
-    pub fn write_png(&self, path: &Path) -> Result<(), PlotError> {
-        write_file(path, &self.to_png_bytes()?)
-    }
-
-    /// Write `<stem>.svg` and `<stem>.png` (the suffixes are appended, so `run.v2` gives
-    /// `run.v2.svg`).
-    pub fn write_svg_and_png(&self, stem: &Path) -> Result<(), PlotError> {
-        self.write_svg(&with_suffix(stem, ".svg"))?;
-        self.write_png(&with_suffix(stem, ".png"))
-    }
 }
 
 /// A grid of charts in one image, filled row by row; each chart's own size is ignored and the
@@ -272,42 +234,83 @@ impl Panel {
         }
         Ok(())
     }
+}
+
+/// One image: a [`Chart`] or a [`Panel`]. The provided methods render it and write it
+/// (atomically); bring the trait into scope to call them.
+pub trait Figure {
+    /// Image size in pixels.
+    fn size_px(&self) -> (u32, u32);
+    /// Check the user-settable fields that rendering depends on.
+    fn check(&self) -> Result<(), PlotError>;
+    /// Draw onto a backend's whole area.
+    fn draw<DB: plotters::prelude::DrawingBackend>(
+        &self,
+        area: &plotters::drawing::DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), PlotError>;
 
     /// Render as an SVG document.
-    pub fn to_svg_string(&self) -> Result<String, PlotError> {
-        self.validate()?;
-        svg_string((self.width_px, self.height_px), |area| {
-            render::draw_panel(area, self)
-        })
+    fn to_svg_string(&self) -> Result<String, PlotError> {
+        self.check()?;
+        svg_string(self.size_px(), |area| self.draw(area))
     }
 
     /// Render to an RGB8 buffer (`width_px * height_px * 3` bytes, row-major).
-    pub fn to_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        self.validate()?;
-        rgb_buffer((self.width_px, self.height_px), |area| {
-            render::draw_panel(area, self)
-        })
+    fn to_rgb(&self) -> Result<Vec<u8>, PlotError> {
+        self.check()?;
+        rgb_buffer(self.size_px(), |area| self.draw(area))
     }
 
     /// Render as PNG bytes.
-    pub fn to_png_bytes(&self) -> Result<Vec<u8>, PlotError> {
-        encode_png((self.width_px, self.height_px), &self.to_rgb()?)
+    fn to_png_bytes(&self) -> Result<Vec<u8>, PlotError> {
+        encode_png(self.size_px(), &self.to_rgb()?)
     }
 
     /// Write an SVG file atomically.
-    pub fn write_svg(&self, path: &Path) -> Result<(), PlotError> {
+    fn write_svg(&self, path: &Path) -> Result<(), PlotError> {
         write_file(path, self.to_svg_string()?.as_bytes())
     }
 
     /// Write a PNG file atomically.
-    pub fn write_png(&self, path: &Path) -> Result<(), PlotError> {
+    fn write_png(&self, path: &Path) -> Result<(), PlotError> {
         write_file(path, &self.to_png_bytes()?)
     }
 
-    /// Write `<stem>.svg` and `<stem>.png`.
-    pub fn write_svg_and_png(&self, stem: &Path) -> Result<(), PlotError> {
+    /// Write `<stem>.svg` and `<stem>.png` (the suffixes are appended, so `run.v2` gives
+    /// `run.v2.svg`).
+    fn write_svg_and_png(&self, stem: &Path) -> Result<(), PlotError> {
         self.write_svg(&with_suffix(stem, ".svg"))?;
         self.write_png(&with_suffix(stem, ".png"))
+    }
+}
+
+impl Figure for Chart {
+    fn size_px(&self) -> (u32, u32) {
+        (self.width_px, self.height_px)
+    }
+    fn check(&self) -> Result<(), PlotError> {
+        self.validate()
+    }
+    fn draw<DB: plotters::prelude::DrawingBackend>(
+        &self,
+        area: &plotters::drawing::DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), PlotError> {
+        render::draw_chart(area, self)
+    }
+}
+
+impl Figure for Panel {
+    fn size_px(&self) -> (u32, u32) {
+        (self.width_px, self.height_px)
+    }
+    fn check(&self) -> Result<(), PlotError> {
+        self.validate()
+    }
+    fn draw<DB: plotters::prelude::DrawingBackend>(
+        &self,
+        area: &plotters::drawing::DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), PlotError> {
+        render::draw_panel(area, self)
     }
 }
 

@@ -5,6 +5,7 @@
 use super::calm::SETTLE_MISMATCH_DEG;
 use super::errors::{FRIDSMA, ZARNICK};
 use super::{CalmResult, H_OVER_B, Validation, WaveStudy};
+use crate::io::plot::Figure as _;
 use crate::io::plot::{Chart, Panel, PlotError};
 use crate::rao::plot::{Curve, rao_panel};
 use crate::reference::{CalmPoint, WavePoint};

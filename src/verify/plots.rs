@@ -4,6 +4,7 @@
 
 use super::converge::ConvergeRow;
 use super::sections::{DistributionRow, ForceConvergenceRow};
+use crate::io::plot::Figure as _;
 use crate::io::plot::{Chart, Panel, PlotError};
 use std::path::Path;
 

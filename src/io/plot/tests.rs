@@ -22,6 +22,7 @@ fn decode_png(bytes: &[u8]) -> Result<Image, String> {
         rgb,
     })
 }
+use super::Figure as _;
 use super::style::{MARKER_SHAPES, PALETTE, marker_vertices};
 use super::*;
 
