@@ -7,6 +7,7 @@ use planing::diagnostics::{check_case, require_steady};
 use planing::io::output::{create_dir, write_csv, write_json};
 use planing::io::summary::RunSummary;
 use planing::run::run_case;
+use planing::strip::quadrature::QuadratureChoice;
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -52,13 +53,13 @@ pub fn run(args: &RunArgs) -> Result<()> {
 fn print_summary(s: &RunSummary) {
     let e = &s.equilibrium;
     println!(
-        "{}: U = {:.3} m/s (V/√L {:.2}, C_v {:.2}), {} {} stations, dt {} s",
+        "{}: U = {:.3} m/s (V/√L {:.2}, C_v {:.2}), {} {}, dt {} s",
         s.resolved.name,
         s.resolved.speed_m_s,
         s.v_over_sqrt_l,
         s.beam_froude,
         s.resolved.numerics.integrator,
-        s.resolved.numerics.sections,
+        quadrature_label(&s.resolved.numerics.quadrature),
         s.resolved.numerics.dt_s
     );
     println!(
@@ -107,4 +108,14 @@ fn print_summary(s: &RunSummary) {
         "{} steps, {} rhs evaluations, {:.3} s wall",
         s.steps, s.rhs_evaluations, s.wall_time_s
     );
+}
+
+/// "100 stations" for uniform strips, "Gauss–Legendre, 10 nodes per wetted piece" otherwise.
+fn quadrature_label(q: &QuadratureChoice) -> String {
+    match q {
+        QuadratureChoice::Uniform { sections } => format!("{sections} stations"),
+        QuadratureChoice::Gauss { nodes_per_piece } => {
+            format!("Gauss–Legendre, {nodes_per_piece} nodes per wetted piece")
+        }
+    }
 }
