@@ -74,7 +74,7 @@ fn invalid(field: &str, value: impl ToString, allowed: impl ToString) -> CaseErr
 pub fn run(args: &CalmArgs) -> Result<()> {
     let clock = Instant::now();
     let c = &args.case;
-    if c.speed_m_s.is_some() || c.v_over_sqrt_l.is_some() {
+    if c.source.speed_m_s.is_some() || c.source.v_over_sqrt_l.is_some() {
         return Err(invalid(
             "--speed-m-s/--v-over-sqrt-l",
             "given",
@@ -135,7 +135,7 @@ pub fn run(args: &CalmArgs) -> Result<()> {
         eprintln!("warning: {w}");
     }
 
-    let (particulars, measured_points) = match &c.preset {
+    let (particulars, measured_points) = match &c.source.preset {
         Some(name) => (
             presets::particulars(name).unwrap_or("case-file"),
             presets::fridsma_model(name)

@@ -7,9 +7,10 @@ use planing::io::case::{CaseError, CaseFile, SpeedSpec};
 use planing::io::presets;
 use std::path::PathBuf;
 
-/// Which case, and what to change in it.
+/// Which case: a case file or a preset, and its forward speed. Shared by every subcommand
+/// (flattened into [`CaseArgs`] and the study commands' own argument structs).
 #[derive(Args, Debug, Clone)]
-pub struct CaseArgs {
+pub struct CaseSource {
     /// Case file (TOML); see examples/.
     #[arg(
         value_name = "CASE.toml",
@@ -32,6 +33,37 @@ pub struct CaseArgs {
     /// Forward speed as V/√L (knots/√feet), replacing the case's [speed].
     #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
     pub v_over_sqrt_l: Option<f64>,
+}
+
+impl CaseSource {
+    /// The case file or preset with the speed override applied (not yet validated).
+    pub fn case_file(&self) -> Result<CaseFile> {
+        let mut f = match (&self.case, &self.preset) {
+            (Some(path), _) => CaseFile::read(path)?,
+            (None, Some(name)) => presets::preset(name)?,
+            (None, None) => unreachable!("clap requires a case or a preset"),
+        };
+        if let Some(v) = self.speed_m_s {
+            f.speed = SpeedSpec {
+                speed_m_s: Some(v),
+                ..SpeedSpec::default()
+            };
+        }
+        if let Some(r) = self.v_over_sqrt_l {
+            f.speed = SpeedSpec {
+                v_over_sqrt_l: Some(r),
+                ..SpeedSpec::default()
+            };
+        }
+        Ok(f)
+    }
+}
+
+/// Which case, and what to change in it.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    #[command(flatten)]
+    pub source: CaseSource,
     /// Regular-wave height over beam H/B (with --lambda-over-l puts a calm case into waves).
     #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
     pub h_over_b: Option<f64>,
@@ -55,23 +87,7 @@ pub struct CaseArgs {
 impl CaseArgs {
     /// The case file with the overrides applied (not yet validated).
     pub fn case_file(&self) -> Result<CaseFile> {
-        let mut f = match (&self.case, &self.preset) {
-            (Some(path), _) => CaseFile::read(path)?,
-            (None, Some(name)) => presets::preset(name)?,
-            (None, None) => unreachable!("clap requires a case or a preset"),
-        };
-        if let Some(v) = self.speed_m_s {
-            f.speed = SpeedSpec {
-                speed_m_s: Some(v),
-                ..SpeedSpec::default()
-            };
-        }
-        if let Some(r) = self.v_over_sqrt_l {
-            f.speed = SpeedSpec {
-                v_over_sqrt_l: Some(r),
-                ..SpeedSpec::default()
-            };
-        }
+        let mut f = self.source.case_file()?;
         match (&mut f.wave, self.h_over_b, self.lambda_over_l) {
             (None, Some(h), Some(l)) => f.wave = Some(presets::regular_wave(h, l)),
             (None, Some(_), None) | (None, None, Some(_)) => {

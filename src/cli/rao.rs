@@ -1,6 +1,6 @@
 //! `planing rao`: a case over a grid of regular waves; rao.csv and the seed's Figs 16–19 plot.
 
-use super::case_args::CaseArgs;
+use super::case_args::{CaseArgs, CaseSource};
 use anyhow::Result;
 use clap::Args;
 use planing::io::output::{create_dir, write_csv};
@@ -14,28 +14,14 @@ use std::time::Instant;
 
 #[derive(Args, Debug)]
 pub struct RaoArgs {
-    /// Case file (TOML); see examples/.
-    #[arg(
-        value_name = "CASE.toml",
-        required_unless_present = "preset",
-        conflicts_with = "preset"
-    )]
-    pub case: Option<PathBuf>,
-    /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m.
-    #[arg(long, value_name = "NAME")]
-    pub preset: Option<String>,
+    #[command(flatten)]
+    pub source: CaseSource,
     /// Wavelengths λ/L: a list 1,2,3 or a range FROM:TO:STEP.
     #[arg(long, value_name = "LIST|FROM:TO:STEP")]
     pub lambda_over_l: String,
     /// Wave heights H/B (list or range); default the case's height, or 0.111 for a calm case.
     #[arg(long, value_name = "LIST")]
     pub h_over_b: Option<String>,
-    /// Forward speed (m/s), replacing the case's [speed].
-    #[arg(long, value_name = "M_S", conflicts_with = "v_over_sqrt_l")]
-    pub speed_m_s: Option<f64>,
-    /// Forward speed as V/√L (knots/√feet), replacing the case's [speed].
-    #[arg(long, value_name = "RATIO")]
-    pub v_over_sqrt_l: Option<f64>,
     /// Time step (s).
     #[arg(long, value_name = "S")]
     pub dt: Option<f64>,
@@ -59,10 +45,7 @@ pub struct RaoArgs {
 pub fn run(args: &RaoArgs) -> Result<()> {
     let clock = Instant::now();
     let case_args = CaseArgs {
-        case: args.case.clone(),
-        preset: args.preset.clone(),
-        speed_m_s: args.speed_m_s,
-        v_over_sqrt_l: args.v_over_sqrt_l,
+        source: args.source.clone(),
         h_over_b: None,
         lambda_over_l: None,
         dt: args.dt,

@@ -2,31 +2,16 @@
 //! `run` (speed, wave, duration). The numerics overrides of `run` (`--dt`, `--sections`,
 //! `--integrator`) are the study's own lists there, so they are not taken here.
 
-use super::case_args::CaseArgs;
+use super::case_args::{CaseArgs, CaseSource};
 use anyhow::Result;
 use clap::Args;
 use planing::io::case::CaseFile;
-use std::path::PathBuf;
 
 /// Which case a study runs, and what to change in it.
 #[derive(Args, Debug, Clone)]
 pub struct StudyCaseArgs {
-    /// Case file (TOML); see examples/.
-    #[arg(
-        value_name = "CASE.toml",
-        required_unless_present = "preset",
-        conflicts_with = "preset"
-    )]
-    pub case: Option<PathBuf>,
-    /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m.
-    #[arg(long, value_name = "NAME")]
-    pub preset: Option<String>,
-    /// Forward speed (m/s), replacing the case's [speed].
-    #[arg(long, value_name = "M_S", conflicts_with = "v_over_sqrt_l")]
-    pub speed_m_s: Option<f64>,
-    /// Forward speed as V/√L (knots/√feet), replacing the case's [speed].
-    #[arg(long, value_name = "RATIO")]
-    pub v_over_sqrt_l: Option<f64>,
+    #[command(flatten)]
+    pub source: CaseSource,
     /// Regular-wave height over beam H/B (with --lambda-over-l puts a calm case into waves).
     #[arg(long, value_name = "RATIO")]
     pub h_over_b: Option<f64>,
@@ -42,10 +27,7 @@ impl StudyCaseArgs {
     /// The case file with the overrides applied (not yet validated), through `run`'s rules.
     pub fn case_file(&self) -> Result<CaseFile> {
         CaseArgs {
-            case: self.case.clone(),
-            preset: self.preset.clone(),
-            speed_m_s: self.speed_m_s,
-            v_over_sqrt_l: self.v_over_sqrt_l,
+            source: self.source.clone(),
             h_over_b: self.h_over_b,
             lambda_over_l: self.lambda_over_l,
             dt: None,
