@@ -62,4 +62,6 @@ pub use phase::{Harmonic, first_harmonic, phase_lead, wrap_phase};
 pub use rmse::{MAX_GRID_INTERVALS, rmse};
 pub use series::Series;
 pub use statistics::{ExtremaStatistics, Summary};
+#[cfg(test)]
+pub(crate) use steady::decaying_sine_steady_start;
 pub use steady::{SteadyCriterion, SteadyDetector, SteadyWindow, find_steady_window};

@@ -194,6 +194,18 @@ pub fn find_steady_window<const N: usize>(
     Ok(detector.window())
 }
 
+/// Closed form (derived in `decaying_oscillation_settles_at_the_closed_form_cycle`) of the first
+/// cycle of the steady window of `x = (1 + e^(−t/τ)) sin(2πt/T)` tracked on its double
+/// amplitude and its crest with relative tolerance `tol`. Shared with the run-level test.
+#[cfg(test)]
+pub(crate) fn decaying_sine_steady_start(period: f64, tau: f64, tol: f64) -> usize {
+    let q = (-period / tau).exp();
+    let least_i = |rhs: f64| ((tau / period) * rhs + 0.75).floor() as usize + 1;
+    let i_da = least_i(((1.0 + q.sqrt()) * (1.0 - q - tol) / (2.0 * tol)).ln());
+    let i_crest = least_i(((1.0 - q - tol) / tol).ln());
+    i_da.max(i_crest) - 1
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -219,11 +231,7 @@ mod tests {
         let omega = TAU / period;
         let criterion = SteadyCriterion::default();
         let tol = criterion.rel_tol;
-        let q = (-period / tau).exp();
-        let least_i = |rhs: f64| ((tau / period) * rhs + 0.75).floor() as usize + 1;
-        let i_da = least_i(((1.0 + q.sqrt()) * (1.0 - q - tol) / (2.0 * tol)).ln());
-        let i_max = least_i(((1.0 - q - tol) / tol).ln());
-        let expected_start = i_da.max(i_max) - 1;
+        let expected_start = decaying_sine_steady_start(period, tau, tol);
 
         // Stream the signal sample by sample, as a simulation would, and stop when steady.
         let h = period / 400.0;

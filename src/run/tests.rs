@@ -229,11 +229,7 @@ fn decaying_response_becomes_steady_at_the_closed_form_cycle() {
     let omega = TAU / period;
     let criterion = SteadyCriterion::default();
     let tol = criterion.rel_tol;
-    let q = (-period / tau).exp();
-    let least_i = |rhs: f64| ((tau / period) * rhs + 0.75).floor() as usize + 1;
-    let i_da = least_i(((1.0 + q.sqrt()) * (1.0 - q - tol) / (2.0 * tol)).ln());
-    let i_peak = least_i(((1.0 - q - tol) / tol).ln());
-    let expected_start = i_da.max(i_peak) - 1;
+    let expected_start = crate::analysis::decaying_sine_steady_start(period, tau, tol);
     let s = signals(period, 60, |t| {
         let x = (1.0 + (-t / tau).exp()) * (omega * t).sin();
         (
