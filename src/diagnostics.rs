@@ -7,13 +7,14 @@
 //! After it, [`check_stability`] reports a calm run that does not settle (porpoises, is
 //! unsettled or diverged); [`check_run`] gives both.
 //! `planing run` prints them to stderr and writes them to `summary.json` (`warnings`). A hull
-//! that leaves the water is an error of the march itself
-//! ([`crate::simulate::MarchError::LeftWater`], with the time and state); a porpoising calm run
+//! that leaves the water flies on and its flights are reported (`run::flight`); a porpoising
+//! calm run
 //! is an error only where a steady attitude is required ([`require_steady`]).
 
 use crate::equilibrium::{PorpoisingReport, PorpoisingSettings, Verdict};
 use crate::io::case::Case;
-use crate::run::RunResult;
+use crate::calm::BOW_IMMERSED_TOL;
+use crate::run::{Response, RunResult, StopReason};
 use crate::waves::Wave;
 use serde::Serialize;
 
@@ -107,6 +108,24 @@ pub enum Warning {
     },
     #[error("{0}")]
     Porpoising(Porpoising),
+    #[error(
+        "no periodic response was reached by the maximum duration ({cycles_run} encounter cycles after the ramp; last cycle-to-cycle change {last_relative_change_pct:.2} %, tolerance {tolerance_pct:.2} %, periods up to {max_period_cycles} cycles tried): the RAOs and accelerations are statistics of an unsteady record (its last {analysed_cycles} cycles)"
+    )]
+    UnsteadyResponse {
+        cycles_run: usize,
+        analysed_cycles: usize,
+        last_relative_change_pct: f64,
+        tolerance_pct: f64,
+        max_period_cycles: usize,
+    },
+    #[error(
+        "the keel is wet to the stem for {fraction_pct:.1} % of the analysed cycles ({first_s:.2}–{last_s:.2} s): the prismatic model has no bow shape, so it describes those parts of the cycle least well"
+    )]
+    BowImmersedInWaves {
+        fraction_pct: f64,
+        first_s: f64,
+        last_s: f64,
+    },
 }
 
 /// A steady attitude was required but the calm run porpoises.
@@ -193,7 +212,9 @@ pub fn check_stability(
 }
 
 /// Every warning about a finished run: the case's, then its calm run's verdict (judged, as
-/// [`crate::run::calm_condition`] does, with the default [`PorpoisingSettings`]).
+/// [`crate::run::calm_condition`] does, with the default [`PorpoisingSettings`]), then, in
+/// waves, a response that reached no periodic state and a keel wet to the stem for part of
+/// the analysed cycles.
 pub fn check_run(result: &RunResult) -> Vec<Warning> {
     let mut out = check_case(&result.case);
     let trim_rad = result.equilibrium.trim_deg.to_radians();
@@ -201,7 +222,42 @@ pub fn check_run(result: &RunResult) -> Vec<Warning> {
         check_stability(&result.stability, trim_rad, &PorpoisingSettings::default())
             .map(Warning::Porpoising),
     );
+    if let Some(r) = &result.response {
+        out.extend(check_response(r));
+        out.extend(bow_immersion(result, r));
+    }
     out
+}
+
+/// A wave response whose steady-state detection was on but reached no periodic state.
+pub fn check_response(r: &Response) -> Option<Warning> {
+    (r.steady.stop == StopReason::MaxDuration).then(|| Warning::UnsteadyResponse {
+        cycles_run: r.steady.cycles_run,
+        analysed_cycles: r.cycles,
+        last_relative_change_pct: 100.0 * r.steady.last_relative_change.unwrap_or(f64::NAN),
+        tolerance_pct: 100.0 * r.steady.tolerance,
+        max_period_cycles: r.steady.max_period_cycles,
+    })
+}
+
+/// Fraction of the analysed window's samples in which the keel is wet to the stem (the wetted
+/// keel length is the hull length, within [`BOW_IMMERSED_TOL`]), as `calm` reports for the
+/// steady attitude; a warning when it is not zero.
+pub fn bow_immersion(result: &RunResult, r: &Response) -> Option<Warning> {
+    let s = &result.signals;
+    let l = result.case.hull.length_m;
+    let (mut wet, mut all) = (0usize, 0usize);
+    for (t, w) in s.t_s.iter().zip(&s.wetted_keel_m) {
+        if (r.window_start_s..=r.window_end_s).contains(t) {
+            all += 1;
+            wet += usize::from(*w >= l * (1.0 - BOW_IMMERSED_TOL));
+        }
+    }
+    (wet > 0).then(|| Warning::BowImmersedInWaves {
+        fraction_pct: 100.0 * wet as f64 / all as f64,
+        first_s: r.window_start_s,
+        last_s: r.window_end_s,
+    })
 }
 
 /// The error for a calm run that does not settle where a steady running attitude is required

@@ -1,12 +1,15 @@
 //! One case end to end: the hull at rest, the steady calm running attitude and its stability,
 //! then (in waves) a time-marched run from that attitude with the amplitude ramped in, its
 //! history and its steady response. A wave run stops once its response is steady (see
-//! `run::response`) or at its maximum duration.
+//! `run::response`) or at its maximum duration. A hull that leaves the water flies and lands
+//! (`run::flight`); the flights of the whole run are reported with it.
 
+mod flight;
 mod response;
 #[cfg(test)]
 mod tests;
 
+pub use flight::{FlightStatistics, flight_statistics};
 pub use response::{
     AccelStatistics, MIN_RESPONSE_CYCLES, MotionStatistics, Normalisation, Response, ResponseError,
     ResponseTracker, Signals, SteadyReport, StopReason, SummaryStats, analyse,
@@ -109,6 +112,8 @@ pub struct RunResult {
     pub history: Vec<HistoryRow>,
     pub signals: Signals,
     pub response: Option<Response>,
+    /// Flights over the whole run (after the start; the ramp included).
+    pub flight: FlightStatistics,
     pub march: MarchStats,
     pub wall_time_s: f64,
 }
@@ -223,6 +228,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         &mut signals.cg_accel_g,
         &mut signals.bow_accel_g,
         &mut signals.wave_at_cg_m,
+        &mut signals.wetted_keel_m,
     ] {
         v.reserve_exact(cap);
     }
@@ -275,6 +281,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         signals.cg_accel_g.push(cg_up);
         signals.bow_accel_g.push(bow_up);
         signals.wave_at_cg_m.push(zeta);
+        signals.wetted_keel_m.push(e.integrals.wetted_keel_m);
         if step.is_multiple_of(n.output_every_steps) {
             history.push(HistoryRow {
                 t_s: s.t_s,
@@ -324,6 +331,14 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         let t_end = signals.t_s.last().copied().unwrap_or(0.0);
         envelope.check_raos(r.heave_rao, r.pitch_rao, t_end, &y_end)?;
     }
+    let flight = flight_statistics(
+        &signals.t_s,
+        &signals.wetted_keel_m,
+        &signals.cg_accel_g,
+        &signals.bow_accel_g,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+    );
     Ok(RunResult {
         case: case.clone(),
         equilibrium: report,
@@ -331,6 +346,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         history,
         signals,
         response,
+        flight,
         march: stats,
         wall_time_s: clock.elapsed().as_secs_f64(),
     })

@@ -1,6 +1,10 @@
 //! Time marching: advance a [`PlaningModel`] with a fixed-step scheme, evaluate the equations of
 //! motion at every step for the observer (accelerations, forces), and stop with the time and
-//! state when the run diverges or the hull leaves the water.
+//! state when the run diverges. A hull that leaves the water entirely flies on: with every
+//! section dry the integrals vanish (no hydrodynamic, cross-flow, buoyancy or friction force,
+//! C_A = C_D = C_N = 0, so the 2×2 system is the rigid-body `M z̈ = W`, `I_yy θ̈ = 0`) and it
+//! falls back and re-enters like any other impact (Zarnick 1978); flights are counted by the
+//! run (`run::flight`), not stopped here.
 //!
 //! A step's end state is where the observer evaluates the model and, for the single-step
 //! schemes (PCE, RK4, RKM, RKF), where the next step's first stage (k₁) evaluates it again.
@@ -39,12 +43,6 @@ pub enum MarchError {
         state[1].to_degrees(), state[0], state[2], state[3].to_degrees()
     )]
     TrimDiverged { time_s: f64, state: State },
-    /// No station is wet: the hull has left the water entirely.
-    #[error(
-        "hull left the water at t = {time_s:.4} s (heave {:.6} m, pitch {:.4}°, heave velocity {:.4} m/s, pitch rate {:.4}°/s): the model has no forces but weight there",
-        state[0], state[1].to_degrees(), state[2], state[3].to_degrees()
-    )]
-    LeftWater { time_s: f64, state: State },
     /// The adaptive integrator stopped (a step below its minimum, or bad settings).
     #[error(
         "adaptive integration stopped at t = {time_s:.4} s (heave {:.6} m, pitch {:.4}°): {source}",
@@ -360,12 +358,6 @@ fn check(t_s: f64, y: &State, e: &Evaluation) -> Result<(), MarchError> {
     }
     if y[PITCH].abs() > MAX_TRIM_RAD {
         return Err(MarchError::TrimDiverged {
-            time_s: t_s,
-            state: *y,
-        });
-    }
-    if e.integrals.wetted_keel_m <= 0.0 {
-        return Err(MarchError::LeftWater {
             time_s: t_s,
             state: *y,
         });

@@ -276,8 +276,9 @@ fn missing_or_unreadable_case_files_are_refused() {
 }
 
 #[test]
-fn a_hull_that_leaves_the_water_stops_with_time_and_state() {
-    // A steep short wave (H/λ = 0.133) at twice model B's speed throws the hull clear.
+fn a_hull_thrown_past_the_trim_envelope_stops_with_time_and_state() {
+    // A steep short wave (H/λ = 0.133) at twice model B's speed throws the hull clear; it flies
+    // (no forces but weight) and pitches past the envelope's 20° trim, where the run stops.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
     planing()
@@ -297,7 +298,8 @@ fn a_hull_that_leaves_the_water_stops_with_time_and_state() {
         .assert()
         .code(1)
         .stderr(
-            predicate::str::contains("hull left the water at t =")
+            predicate::str::contains("trim (deg)")
+                .and(predicate::str::contains("outside the model's physical range"))
                 .and(predicate::str::contains("pitch")),
         );
     assert!(!out.join("history.csv").exists());

@@ -101,11 +101,12 @@ fn a_speed_below_the_planing_range_is_warned() {
 }
 
 #[test]
-fn a_flying_hull_stops_with_the_time_and_state_and_writes_nothing() {
+fn a_flying_hull_flies_on_lands_and_reports_its_flights() {
     // Model B at V/√L 6 in steep waves of λ/L = 3, H/B = 0.4 (H/λ = 0.027) is thrown clear of
-    // the water within the first encounter periods.
+    // the water on every encounter. With no section wet only weight acts (MODEL.md), so the
+    // run continues ballistically, re-enters, and reports its flights; it reaches no periodic
+    // state, which `warnings` says.
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("out");
     let a = planing()
         .args([
             "run",
@@ -118,19 +119,22 @@ fn a_flying_hull_stops_with_the_time_and_state_and_writes_nothing() {
         ])
         .args(COARSE)
         .arg("--out")
-        .arg(&out)
+        .arg(dir.path())
         .assert()
-        .code(1);
-    let stderr = String::from_utf8_lossy(&a.get_output().stderr).to_string();
-    for part in [
-        "hull left the water at t = ",
-        "heave ",
-        "pitch ",
-        "pitch rate ",
-    ] {
-        assert!(stderr.contains(part), "{part:?} missing: {stderr}");
-    }
-    assert!(!out.exists(), "no output for a failed run");
+        .success();
+    let stdout = String::from_utf8_lossy(&a.get_output().stdout).to_string();
+    assert!(stdout.contains("the hull left the water"), "{stdout}");
+    let s = summary(dir.path());
+    let f = &s["flight"];
+    let flights = f["flights"].as_u64().unwrap();
+    assert!(flights > 10, "{f}");
+    assert_eq!(f["landings"].as_u64().unwrap(), flights);
+    let frac = f["airborne_fraction"].as_f64().unwrap();
+    assert!(frac > 0.0 && frac < 1.0, "{frac}");
+    let peak = f["reentry_cg_accel_highest_g"].as_f64().unwrap();
+    assert!(peak > 0.0 && peak < 50.0, "{peak}");
+    let w = &s["response"]["flight"];
+    assert!(w["flights"].as_u64().unwrap() > 0, "{w}");
 }
 
 #[test]

@@ -141,7 +141,6 @@ fn error_class(e: &RunError) -> String {
     let march = |m: &MarchError| match m {
         MarchError::NonFinite { .. } => "non-finite state",
         MarchError::TrimDiverged { .. } => "trim diverged",
-        MarchError::LeftWater { .. } => "left the water",
         MarchError::Adaptive { .. } => "adaptive step failed",
     };
     match e {

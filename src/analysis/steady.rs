@@ -21,10 +21,26 @@
 //! i = s+1, …, s+K each agree with their predecessor; the first such s is the start, and the
 //! window is the K + 1 cycles s, …, s+K (K cycle-to-cycle changes). Detection latches: the
 //! first window found is kept however later cycles behave.
+//!
+//! **n-periodic states (period doubling).** A nonlinear response to a regular wave may repeat
+//! only every n encounter cycles (a hull that flies on alternate waves: heave maxima
+//! alternating between two values). Its cycle-to-cycle change never falls below the tolerance,
+//! but the change over n cycles does: `r_i^(n)(q) = |q_i − q_{i−n}| / max(|q_{i−n}|, abs_floor)`.
+//! For n = 2 … `max_period_cycles`, the response is steady with period n once K·n consecutive
+//! cycles each agree with the cycle n before (K whole n-cycles repeating), provided the
+//! response is not steady with any shorter period and the last n-cycle is genuinely n-periodic
+//! (some cycle-to-cycle change in it is at least the tolerance; otherwise it is a period-1
+//! state still converging, which the period-1 test will catch). The window is then the last
+//! (K + 1)·n cycles: K + 1 whole n-cycles, so statistics over it weigh every phase of the
+//! n-cycle equally. Period 1 is tested first and by exactly the rule above, so a response that
+//! settles with period 1 gives the same window as before n-periodic detection existed.
 
 use std::ops::RangeInclusive;
 
 use super::error::AnalysisError;
+
+/// Longest period (in encounter cycles) the detector can be asked to recognise.
+pub const MAX_PERIOD_CYCLES: usize = 8;
 
 /// Parameters of the steadiness test (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,21 +51,27 @@ pub struct SteadyCriterion {
     pub rel_tol: f64,
     /// Floor on the magnitude a change is divided by (> 0, in the quantities' units).
     pub abs_floor: f64,
+    /// Longest period n (encounter cycles) recognised as a steady n-periodic state, 1 …
+    /// [`MAX_PERIOD_CYCLES`]; 1 recognises only period-1 states.
+    pub max_period_cycles: usize,
 }
 
 impl Default for SteadyCriterion {
-    /// K = 5 cycles, 0.5 % relative change, floor 10⁻³ (for normalised quantities of order 1).
+    /// K = 5 cycles, 0.5 % relative change, floor 10⁻³ (for normalised quantities of order 1),
+    /// periods up to 4 encounter cycles.
     fn default() -> Self {
         Self {
             consecutive_cycles: 5,
             rel_tol: 0.005,
             abs_floor: 1e-3,
+            max_period_cycles: 4,
         }
     }
 }
 
 impl SteadyCriterion {
-    /// Error unless K ≥ 1 and the tolerance and floor are finite and positive.
+    /// Error unless K ≥ 1, the tolerance and floor are finite and positive and the longest
+    /// period is 1 … [`MAX_PERIOD_CYCLES`].
     pub fn validate(&self) -> Result<(), AnalysisError> {
         if self.consecutive_cycles == 0 {
             return Err(AnalysisError::InvalidParameter {
@@ -58,19 +80,28 @@ impl SteadyCriterion {
                 allowed: "≥ 1",
             });
         }
+        if !(1..=MAX_PERIOD_CYCLES).contains(&self.max_period_cycles) {
+            return Err(AnalysisError::InvalidParameter {
+                name: "max_period_cycles",
+                value: self.max_period_cycles as f64,
+                allowed: "1 to 8",
+            });
+        }
         super::error::positive_param("rel_tol", self.rel_tol)?;
         super::error::positive_param("abs_floor", self.abs_floor)?;
         Ok(())
     }
 }
 
-/// The cycles that form the steady window, both ends inclusive (K + 1 cycles).
+/// The cycles that form the steady window, both ends inclusive ((K + 1)·n cycles).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SteadyWindow {
-    /// First cycle s of the window.
+    /// First cycle of the window.
     pub first_cycle: usize,
-    /// Last cycle s + K of the window (the one whose push made the response steady).
+    /// Last cycle of the window (the one whose push made the response steady).
     pub last_cycle: usize,
+    /// n: the response repeats every n encounter cycles (1 for an ordinary steady state).
+    pub period_cycles: usize,
 }
 
 impl SteadyWindow {
@@ -86,9 +117,13 @@ impl SteadyWindow {
 #[derive(Debug, Clone)]
 pub struct SteadyDetector<const N: usize> {
     criterion: SteadyCriterion,
-    previous: Option<[f64; N]>,
+    /// The last [`MAX_PERIOD_CYCLES`] cycles' metrics, cycle c at `recent[c % MAX]`.
+    recent: [[f64; N]; MAX_PERIOD_CYCLES],
+    /// Cycle-to-cycle (lag-1) changes of the last [`MAX_PERIOD_CYCLES`] cycles, likewise.
+    recent_change: [f64; MAX_PERIOD_CYCLES],
     pushed: usize,
-    run: usize,
+    /// Consecutive agreeing changes at lag n, at `runs[n − 1]`.
+    runs: [usize; MAX_PERIOD_CYCLES],
     last_change: Option<f64>,
     window: Option<SteadyWindow>,
 }
@@ -99,12 +134,23 @@ impl<const N: usize> SteadyDetector<N> {
         criterion.validate()?;
         Ok(Self {
             criterion,
-            previous: None,
+            recent: [[0.0; N]; MAX_PERIOD_CYCLES],
+            recent_change: [0.0; MAX_PERIOD_CYCLES],
             pushed: 0,
-            run: 0,
+            runs: [0; MAX_PERIOD_CYCLES],
             last_change: None,
             window: None,
         })
+    }
+
+    /// Largest relative change over the quantities from `previous` to `metrics`.
+    fn change(&self, previous: &[f64; N], metrics: &[f64; N]) -> f64 {
+        let floor = self.criterion.abs_floor;
+        previous
+            .iter()
+            .zip(metrics)
+            .map(|(&p, &q)| (q - p).abs() / p.abs().max(floor))
+            .fold(0.0, f64::max)
     }
 
     /// Add the next cycle's metrics; returns [`is_steady`](Self::is_steady) afterwards.
@@ -119,29 +165,45 @@ impl<const N: usize> SteadyDetector<N> {
                 value,
             });
         }
+        const M: usize = MAX_PERIOD_CYCLES;
         let cycle = self.pushed;
-        if let Some(previous) = self.previous {
-            let floor = self.criterion.abs_floor;
-            let change = previous
-                .iter()
-                .zip(&metrics)
-                .map(|(&p, &q)| (q - p).abs() / p.abs().max(floor))
-                .fold(0.0, f64::max);
-            self.last_change = Some(change);
-            self.run = if change < self.criterion.rel_tol {
-                self.run + 1
+        let tol = self.criterion.rel_tol;
+        for lag in 1..=self.criterion.max_period_cycles.min(cycle) {
+            let change = self.change(&self.recent[(cycle - lag) % M], &metrics);
+            if lag == 1 {
+                self.last_change = Some(change);
+                self.recent_change[cycle % M] = change;
+            }
+            self.runs[lag - 1] = if change < tol {
+                self.runs[lag - 1] + 1
             } else {
                 0
             };
         }
-        self.previous = Some(metrics);
+        self.recent[cycle % M] = metrics;
         self.pushed += 1;
         let k = self.criterion.consecutive_cycles;
-        if self.window.is_none() && self.run >= k {
-            self.window = Some(SteadyWindow {
-                first_cycle: cycle - k,
-                last_cycle: cycle,
-            });
+        if self.window.is_none() {
+            if self.runs[0] >= k {
+                self.window = Some(SteadyWindow {
+                    first_cycle: cycle - k,
+                    last_cycle: cycle,
+                    period_cycles: 1,
+                });
+            } else {
+                for n in 2..=self.criterion.max_period_cycles {
+                    // Genuinely n-periodic: some lag-1 change in the last n-cycle is large.
+                    let varies = (0..n).any(|j| self.recent_change[(cycle - j) % M] >= tol);
+                    if self.runs[n - 1] >= k * n && varies {
+                        self.window = Some(SteadyWindow {
+                            first_cycle: cycle + 1 - (k + 1) * n,
+                            last_cycle: cycle,
+                            period_cycles: n,
+                        });
+                        break;
+                    }
+                }
+            }
         }
         Ok(self.is_steady())
     }
@@ -167,9 +229,9 @@ impl<const N: usize> SteadyDetector<N> {
         self.last_change
     }
 
-    /// Number of consecutive agreeing changes ending at the latest cycle.
+    /// Number of consecutive agreeing (period-1) changes ending at the latest cycle.
     pub fn agreeing_run(&self) -> usize {
-        self.run
+        self.runs[0]
     }
 
     /// The criterion in use.
@@ -271,7 +333,8 @@ mod tests {
             d.window(),
             Some(SteadyWindow {
                 first_cycle: 7,
-                last_cycle: 12
+                last_cycle: 12,
+                period_cycles: 1,
             })
         );
         assert_eq!(d.window().unwrap().cycles().count(), 6);
@@ -304,14 +367,52 @@ mod tests {
             floored,
             Some(SteadyWindow {
                 first_cycle: 0,
-                last_cycle: 5
+                last_cycle: 5,
+                period_cycles: 1,
             })
         );
+        // Period 1 only: with lag 2 the alternation is a genuine period-2 state.
         let unfloored = SteadyCriterion {
             abs_floor: 1e-9,
+            max_period_cycles: 1,
             ..SteadyCriterion::default()
         };
         assert_eq!(find_steady_window(&metrics, unfloored).unwrap(), None);
+    }
+
+    #[test]
+    fn an_alternating_response_is_steady_with_period_two_over_whole_two_cycles() {
+        // q_i = 1 + 0.5·(i mod 2) + 0.5^i: cycle-to-cycle changes stay near 33–50 % (never
+        // steady with period 1); the change over two cycles, 0.75·0.5^(i−2)/q_{i−2}, shrinks
+        // monotonically, so from the first i where it agrees all later ones agree. The detector
+        // must report n = 2 once K·n = 10 consecutive lag-2 changes agree, with a window of
+        // (K + 1)·n = 12 cycles ending there.
+        let c = SteadyCriterion::default();
+        let q = |i: usize| 1.0 + 0.5 * (i % 2) as f64 + 0.5f64.powi(i as i32);
+        // First i whose lag-2 change agrees, from the closed form |q_i − q_{i−2}| / q_{i−2}.
+        let first_agreeing = (2..100)
+            .find(|&i| (q(i) - q(i - 2)).abs() / q(i - 2) < c.rel_tol)
+            .unwrap();
+        let expected_last = first_agreeing + 2 * c.consecutive_cycles - 1;
+        let mut d = SteadyDetector::<1>::new(c).unwrap();
+        let mut found = None;
+        for i in 0..100 {
+            if d.push([q(i)]).unwrap() {
+                found = d.window();
+                break;
+            }
+        }
+        let w = found.expect("a period-2 state is steady");
+        assert_eq!(w.period_cycles, 2);
+        assert_eq!(w.last_cycle, expected_last);
+        assert_eq!(w.cycles().count(), (c.consecutive_cycles + 1) * 2);
+        // Period 1 only: never steady.
+        let only_one = SteadyCriterion {
+            max_period_cycles: 1,
+            ..c
+        };
+        let metrics: Vec<[f64; 1]> = (0..100).map(|i| [q(i)]).collect();
+        assert_eq!(find_steady_window(&metrics, only_one).unwrap(), None);
     }
 
     #[test]
@@ -335,6 +436,10 @@ mod tests {
             },
             SteadyCriterion {
                 abs_floor: f64::NAN,
+                ..SteadyCriterion::default()
+            },
+            SteadyCriterion {
+                max_period_cycles: MAX_PERIOD_CYCLES + 1,
                 ..SteadyCriterion::default()
             },
         ] {

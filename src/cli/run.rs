@@ -98,10 +98,38 @@ fn print_summary(s: &RunSummary) {
             if r.steady.converged {
                 "steady"
             } else {
-                "NOT steady (maximum duration reached)"
+                "NOT steady (maximum duration reached; statistics of an unsteady record)"
             },
             r.steady.stop_time_s,
             r.steady.cycles_run
+        );
+        if r.steady.period_cycles > 1 {
+            println!(
+                "period {}: the response repeats every {} encounter cycles; double amplitude over the whole {}-cycle: heave {:.3} H, pitch {:.3} kH",
+                r.steady.period_cycles,
+                r.steady.period_cycles,
+                r.steady.period_cycles,
+                r.heave_n_cycle_double_amplitude,
+                r.pitch_n_cycle_double_amplitude
+            );
+        }
+        if let Some(f) = r.flight.filter(|f| f.flew()) {
+            println!(
+                "flights in the analysed window: {} ({:.1} % of the time airborne), re-entry peaks at G {:.3} g mean / {:.3} g highest, bow {:.3} g / {:.3} g",
+                f.flights,
+                100.0 * f.airborne_fraction,
+                f.reentry_cg_accel_mean_g.unwrap_or(f64::NAN),
+                f.reentry_cg_accel_highest_g.unwrap_or(f64::NAN),
+                f.reentry_bow_accel_mean_g.unwrap_or(f64::NAN),
+                f.reentry_bow_accel_highest_g.unwrap_or(f64::NAN)
+            );
+        }
+    }
+    let f = &s.flight;
+    if f.flew() {
+        println!(
+            "the hull left the water {} times ({:.3} s airborne in all, longest flight {:.3} s)",
+            f.flights, f.time_airborne_s, f.longest_flight_s
         );
     }
     println!(

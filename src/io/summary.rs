@@ -3,7 +3,7 @@
 
 use super::case::{Case, CaseFile};
 use crate::diagnostics::{Diagnostic, check_run};
-use crate::run::{EquilibriumReport, Response, RunResult};
+use crate::run::{EquilibriumReport, FlightStatistics, Response, RunResult};
 use serde::Serialize;
 
 /// The summary of one run.
@@ -18,6 +18,9 @@ pub struct RunSummary {
     pub beam_froude: f64,
     pub equilibrium: EquilibriumReport,
     pub response: Option<Response>,
+    /// Flights over the whole run: take-offs, landings, time airborne, re-entry accelerations
+    /// (the response's own `flight` covers its analysed window).
+    pub flight: FlightStatistics,
     pub wall_time_s: f64,
     pub steps: u64,
     /// Step attempts rejected by the adaptive error test (0 for fixed steps).
@@ -44,6 +47,7 @@ impl RunSummary {
             beam_froude: result.case.beam_froude(),
             equilibrium: result.equilibrium,
             response: result.response,
+            flight: result.flight,
             wall_time_s: result.wall_time_s,
             steps: result.march.steps,
             rejected_steps: result.march.rejected_steps,

@@ -14,7 +14,15 @@
 //! (the rule and its floor are [`SteadyDetector`]'s). The statistics are then taken over the
 //! K + 1 cycles of that window; a run that reaches its maximum duration first is analysed over
 //! the second half of its post-ramp cycles and reported as not converged.
+//!
+//! A response that repeats only every n encounter cycles (period doubling, issue 12) is steady
+//! with period n when K whole n-cycles repeat ([`SteadyDetector`]); its window is K + 1 whole
+//! n-cycles, `period_cycles` reports n, and the RAOs (mean maximum less mean minimum, every
+//! cycle of the n-cycle weighed once) are joined by the double amplitude over the whole n-cycle
+//! (`heave_n_cycle_double_amplitude`: highest maximum less lowest minimum in each n-cycle,
+//! averaged). Flights within the window are counted ([`super::flight`]).
 
+use super::flight::{FlightStatistics, flight_statistics};
 use crate::analysis::{
     AnalysisError, CycleExtrema, CycleTracker, ExtremaStatistics, PeakStatistics, Series,
     SteadyCriterion, SteadyDetector, Summary, phase_lead,
@@ -37,6 +45,8 @@ pub struct Signals {
     pub bow_accel_g: Vec<f64>,
     /// Wave elevation at G (m, up).
     pub wave_at_cg_m: Vec<f64>,
+    /// Wetted keel length (m; 0 while the hull flies). May be empty (no flight analysis).
+    pub wetted_keel_m: Vec<f64>,
 }
 
 /// What a response is normalised by.
@@ -77,6 +87,11 @@ pub struct SteadyReport {
     /// First and last analysed cycle (counted from the end of the ramp).
     pub first_cycle: usize,
     pub last_cycle: usize,
+    /// n: the steady response repeats every n encounter cycles (1: an ordinary steady state;
+    /// 2: period doubling). 1 when not converged.
+    pub period_cycles: usize,
+    /// Longest period the detector looked for (encounter cycles).
+    pub max_period_cycles: usize,
     /// Largest relative change between the last two cycles run.
     pub last_relative_change: Option<f64>,
     /// Time at which the run stopped (s).
@@ -181,6 +196,13 @@ pub struct Response {
     pub cg_accel: AccelStatistics,
     pub bow_accel: AccelStatistics,
     pub steady: SteadyReport,
+    /// Highest maximum less lowest minimum of heave/H and Δpitch/(kH) within each whole
+    /// n-cycle of the window (n = `steady.period_cycles`), averaged over the n-cycles; for a
+    /// period-1 response the mean per-cycle double amplitude.
+    pub heave_n_cycle_double_amplitude: f64,
+    pub pitch_n_cycle_double_amplitude: f64,
+    /// Flights within the window (`None` when the signals carry no wetted length).
+    pub flight: Option<FlightStatistics>,
 }
 
 /// Per-cycle tracking of the four responses and the steady-state test, fed one sample at a
@@ -292,8 +314,13 @@ impl ResponseTracker {
     pub fn response(&self, signals: &Signals) -> Result<Response, ResponseError> {
         let n = self.cycles_completed();
         let window = self.detector.as_ref().and_then(|d| d.window());
-        let (first, last, stop) = match window {
-            Some(w) => (w.first_cycle, w.last_cycle, StopReason::Steady),
+        let (first, last, stop, period) = match window {
+            Some(w) => (
+                w.first_cycle,
+                w.last_cycle,
+                StopReason::Steady,
+                w.period_cycles,
+            ),
             None if n >= MIN_RESPONSE_CYCLES => (
                 n / 2,
                 n - 1,
@@ -302,6 +329,7 @@ impl ResponseTracker {
                 } else {
                     StopReason::Disabled
                 },
+                1,
             ),
             None => {
                 return Err(ResponseError::TooFewCycles {
@@ -330,6 +358,30 @@ impl ResponseTracker {
         let bow = peaks(3)?;
         let t_start = self.cycles[0][first].t_start_s;
         let t_end = self.cycles[0][last].t_end_s;
+        // Per whole n-cycle: highest maximum less lowest minimum, averaged (a window that is
+        // not a whole number of n-cycles, n = 1, uses every cycle).
+        let n_cycle = |k: usize| -> f64 {
+            let groups = pick(k).chunks_exact(period);
+            let count = groups.len().max(1) as f64;
+            groups
+                .map(|g| {
+                    let hi = g.iter().map(|e| e.max.value).fold(f64::NEG_INFINITY, f64::max);
+                    let lo = g.iter().map(|e| e.min.value).fold(f64::INFINITY, f64::min);
+                    hi - lo
+                })
+                .sum::<f64>()
+                / count
+        };
+        let flight = (signals.wetted_keel_m.len() == signals.t_s.len()).then(|| {
+            flight_statistics(
+                &signals.t_s,
+                &signals.wetted_keel_m,
+                &signals.cg_accel_g,
+                &signals.bow_accel_g,
+                t_start,
+                t_end,
+            )
+        });
         let omega = TAU / self.period_s;
         let wave = Series::new(&signals.t_s, &signals.wave_at_cg_m)?;
         let lead = |x: &[f64]| -> Result<f64, AnalysisError> {
@@ -362,12 +414,17 @@ impl ResponseTracker {
                 cycles_run: n,
                 first_cycle: first,
                 last_cycle: last,
+                period_cycles: period,
+                max_period_cycles: self.criterion.max_period_cycles,
                 last_relative_change: self
                     .detector
                     .as_ref()
                     .and_then(|d| d.last_relative_change()),
                 stop_time_s: self.last_t_s,
             },
+            heave_n_cycle_double_amplitude: n_cycle(0),
+            pitch_n_cycle_double_amplitude: n_cycle(1),
+            flight,
         })
     }
 }

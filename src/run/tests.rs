@@ -214,6 +214,64 @@ fn unequal_maxima_give_their_mean_spread_and_highest_fractions() {
 }
 
 #[test]
+fn a_period_two_response_is_steady_with_n_two_and_statistics_over_whole_two_cycles() {
+    // Period doubling as on a RIB in 0.3 m waves (heave maxima alternating 0.24 / 0.48 m):
+    // heave and pitch are A_i sin ωt with A_i = A₁ on even cycles and A₂ on odd ones, the CG and
+    // bow peaks alternate p₁, p₂. Every cycle-to-cycle change is |A₂ − A₁|/A₁ = 100 % (never
+    // steady with period 1) while every change over two cycles is zero, so with K = 5 the
+    // detector finds period n = 2 when cycle 1 + K·n = 11 closes (lag-2 changes start at cycle
+    // 2), over the (K + 1)·n = 12 cycles 0…11. Over whole 2-cycles: heave maxima mean
+    // (A₁ + A₂)/2H with population std |A₁ − A₂|/2H, RAO (A₁ + A₂)/H; the double amplitude
+    // over each 2-cycle 2 max(A₁, A₂)/H; CG peaks mean (p₁ + p₂)/2, highest max(p₁, p₂).
+    let period = 0.7;
+    let omega = TAU / period;
+    let h = period / SAMPLES_PER_PERIOD as f64;
+    let (a1, a2) = (0.012, 0.024);
+    let (p1, p2) = (0.8, 2.0);
+    let s = signals(period, 40, |t| {
+        let odd = ((t / period).floor() as usize) % 2 == 1;
+        let sine = (omega * t).sin();
+        let (amp, p) = if odd { (a2, p2) } else { (a1, p1) };
+        (
+            amp * sine,
+            NORM.calm_trim_rad + amp / NORM.height_m * NORM.slope_rad * sine,
+            p * sine,
+            p * sine,
+            0.5 * NORM.height_m * (omega * t).cos(),
+        )
+    });
+    let r = analyse(&s, 0.0, period, NORM, Some(SteadyCriterion::default())).unwrap();
+    assert_eq!(r.steady.stop, StopReason::Steady);
+    assert!(r.steady.converged);
+    assert_eq!(r.steady.period_cycles, 2);
+    assert_eq!((r.steady.first_cycle, r.steady.last_cycle), (0, 11));
+    assert_eq!(r.cycles, 12);
+    let hz = NORM.height_m;
+    let tol = parabola_bound(a2 / hz * omega.powi(3), h);
+    for m in [&r.heave, &r.pitch] {
+        assert!(m.mean_level.abs() <= tol, "{m:?}");
+        assert!((m.maxima.mean - 0.5 * (a1 + a2) / hz).abs() <= 2.0 * tol);
+        assert!((m.maxima.std_dev - 0.5 * (a2 - a1) / hz).abs() <= 2.0 * tol);
+        assert!((m.minima.mean + 0.5 * (a1 + a2) / hz).abs() <= 2.0 * tol);
+    }
+    assert!((r.heave_rao - (a1 + a2) / hz).abs() <= 2.0 * tol);
+    assert!((r.heave_n_cycle_double_amplitude - 2.0 * a2 / hz).abs() <= 2.0 * tol);
+    assert!((r.pitch_n_cycle_double_amplitude - 2.0 * a2 / hz).abs() <= 2.0 * tol);
+    let ptol = parabola_bound(p2 * omega.powi(3), h);
+    assert_eq!(r.cg_accel.count, 12);
+    assert!((r.cg_accel.mean_g - 0.5 * (p1 + p2)).abs() <= ptol);
+    assert!((r.bow_accel.highest_g - p2).abs() <= ptol);
+    // With period 1 only, the same record never becomes steady.
+    let only_one = SteadyCriterion {
+        max_period_cycles: 1,
+        ..SteadyCriterion::default()
+    };
+    let r1 = analyse(&s, 0.0, period, NORM, Some(only_one)).unwrap();
+    assert_eq!(r1.steady.stop, StopReason::MaxDuration);
+    assert_eq!(r1.steady.period_cycles, 1);
+}
+
+#[test]
 fn decaying_response_becomes_steady_at_the_closed_form_cycle() {
     // Every signal is (1 + e^(−t/τ)) sin ωt (heave × H, pitch × kH about θ0), so the heave and
     // pitch double amplitudes follow DA_i = 2 + G_i and the CG/bow peaks M_i = 1 + F_i with
