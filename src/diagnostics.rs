@@ -11,9 +11,9 @@
 //! calm run
 //! is an error only where a steady attitude is required ([`require_steady`]).
 
+use crate::calm::BOW_IMMERSED_TOL;
 use crate::equilibrium::{PorpoisingReport, PorpoisingSettings, Verdict};
 use crate::io::case::Case;
-use crate::calm::BOW_IMMERSED_TOL;
 use crate::run::{Response, RunResult, StopReason};
 use crate::waves::Wave;
 use serde::Serialize;

@@ -81,6 +81,23 @@ impl Envelope {
         Ok(())
     }
 
+    /// [`Self::check_sample`] on one evaluation of the model: the upward accelerations at G and
+    /// at body station `bow_x_m` (m) formed from `e` as a run forms them, with gravity `g`.
+    pub fn check_evaluation(
+        &self,
+        time_s: f64,
+        y: &State,
+        e: &crate::dynamics::Evaluation,
+        bow_x_m: f64,
+        gravity_m_s2: f64,
+    ) -> Result<(), OutOfEnvelope> {
+        let cg_up = -e.z_ddot_m_s2 / gravity_m_s2;
+        let bow_up =
+            -crate::dynamics::PlaningModel::station_acceleration_m_s2(bow_x_m, y[PITCH], e)
+                / gravity_m_s2;
+        self.check_sample(time_s, y, cg_up, bow_up)
+    }
+
     /// Check the RAOs of a steady response (`time_s`, `y`: the end of the run, for the report).
     pub fn check_raos(
         &self,

@@ -1,5 +1,7 @@
 //! The `planing` binary: parse arguments, run the subcommand, print a typed error once.
-//! Exit codes: 0 success, 2 bad input (case, options, files), 1 a run that failed.
+//! Exit codes: 0 success, 2 bad input (case, options, files), 1 a run that failed, 3 a sweep in
+//! which some points failed after every other point was written (`sweep::status`), 130
+//! interrupted.
 
 mod cli;
 
@@ -8,6 +10,7 @@ use cli::{Cli, Command};
 use planing::io::case::CaseError;
 use planing::io::presets;
 use planing::sweep::interrupt;
+use planing::sweep::status::{EXIT_POINTS_FAILED, PointsFailed};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -27,6 +30,8 @@ fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             if e.downcast_ref::<CaseError>().is_some() {
                 ExitCode::from(2)
+            } else if e.downcast_ref::<PointsFailed>().is_some() {
+                ExitCode::from(EXIT_POINTS_FAILED)
             } else if interrupt::requested() {
                 // A sweep stopped by SIGINT/SIGTERM (its error says how to resume): 128 + SIGINT,
                 // as a shell reports a process stopped by Ctrl-C.

@@ -131,11 +131,24 @@ fn validate_quick_writes_one_self_contained_report() {
     ] {
         assert!(html.contains(needle), "report lacks {needle:?}");
     }
-    // Self-contained: plots inline (4 wave models + 2 with Fridsma's particulars, 3 calm hulls),
-    // nothing loaded from elsewhere.
-    assert_eq!(html.matches("<svg").count(), 9);
+    // Self-contained: plots inline (4 wave models + 2 with Fridsma's particulars + A and B at
+    // H/B 0.222 and 0.333, 3 calm hulls), nothing loaded from elsewhere.
+    assert_eq!(html.matches("<svg").count(), 13);
+    // The larger waves: run, and said to have no data.
+    for needle in [
+        "fridsma-b-h0.333",
+        "fridsma-a-h0.222",
+        "has no points at this wave height",
+    ] {
+        assert!(html.contains(needle), "report lacks {needle:?}");
+    }
     assert!(!html.contains("src=") && !html.contains("<link") && !html.contains("<script"));
-    for f in ["waves-fridsma-a.csv", "calm.csv", "errors.json"] {
+    for f in [
+        "waves-fridsma-a.csv",
+        "waves-fridsma-b-h0.333.csv",
+        "calm.csv",
+        "errors.json",
+    ] {
         assert!(out.join(f).exists(), "{f}");
     }
 }

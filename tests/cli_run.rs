@@ -299,7 +299,9 @@ fn a_hull_thrown_past_the_trim_envelope_stops_with_time_and_state() {
         .code(1)
         .stderr(
             predicate::str::contains("trim (deg)")
-                .and(predicate::str::contains("outside the model's physical range"))
+                .and(predicate::str::contains(
+                    "outside the model's physical range",
+                ))
                 .and(predicate::str::contains("pitch")),
         );
     assert!(!out.join("history.csv").exists());

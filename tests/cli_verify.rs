@@ -43,7 +43,7 @@ fn col(header: &[String], name: &str) -> usize {
 fn converge_reports_a_diverged_point_goes_on_and_resumes_from_its_journal() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("conv");
-    // pca at 0.05 s leaves the water (diverges); the rest of the grid runs.
+    // pca at 0.05 s diverges; the rest of the grid runs.
     let args = |c: &mut Command| {
         c.arg("converge").args(WAVE_ARGS).args([
             "--quadrature",
@@ -63,7 +63,9 @@ fn converge_reports_a_diverged_point_goes_on_and_resumes_from_its_journal() {
     };
     let mut first = planing();
     args(&mut first);
-    let text = String::from_utf8(first.assert().success().get_output().stdout.clone()).unwrap();
+    // Every other run is written; the failed one makes the command exit with the documented
+    // code for a sweep with failed points (3).
+    let text = String::from_utf8(first.assert().code(3).get_output().stdout.clone()).unwrap();
     assert!(text.contains("1 failed"), "{text}");
     assert!(text.contains("pca 4 sections dt 0.05 s: failed"), "{text}");
     let (header, rows) = csv(&out.join("converge.csv"));
@@ -127,7 +129,7 @@ fn converge_reports_a_diverged_point_goes_on_and_resumes_from_its_journal() {
     // Resumed: everything is in the journal, nothing runs again, same table.
     let mut again = planing();
     args(&mut again);
-    again.assert().success();
+    again.assert().code(3);
     let journal_after = std::fs::read_to_string(out.join("converge.journal.jsonl")).unwrap();
     assert_eq!(journal_after, journal, "no run repeated");
     assert_eq!(csv(&out.join("converge.csv")).1.len(), 5);

@@ -82,7 +82,10 @@ fn a_hull_dropped_from_above_the_water_falls_at_g_and_lands_with_a_finite_impact
     // The landing decelerates the fall: a finite upward peak above 1 g (the hull entering at
     // g t_f ≈ 1 m/s is stopped within its immersion) and below the 50 g envelope.
     let peak = f.reentry_cg_accel_highest_g.unwrap();
-    assert!(peak.is_finite() && peak > 1.0 && peak < 50.0, "peak {peak} g");
+    assert!(
+        peak.is_finite() && peak > 1.0 && peak < 50.0,
+        "peak {peak} g"
+    );
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Issue 7, item 4: clear diagnostics for numerics that cannot work, through `planing run`.
 //! Warnings go to stderr and to summary.json (`warnings`: kind, message and the numbers);
-//! a hull that leaves the water, and a porpoising calm run where a steady attitude is
-//! required, are errors (exit 1, no output files) that give the time, state or limit cycle.
+//! a porpoising calm run where a steady attitude is required is an error (exit 1, no output
+//! files) that gives the limit cycle; a hull that leaves the water flies and lands.
 //!
 //! Numerics are coarse (40 stations, 2 ms) except where the point is that they are too coarse:
 //! the verdicts tested here (flying, porpoising) hold at these settings, and each run takes a
@@ -66,7 +66,17 @@ fn coarse_step_and_sections_are_warned_with_their_numbers() {
         "{stderr}"
     );
     let s = summary(dir.path());
-    assert_eq!(kinds(&s), ["coarse_time_step", "coarse_sections"]);
+    // These numerics also keep the response from settling, and model B's keel reaches the stem
+    // for part of each cycle at λ/L 1 (MODEL.md: 15–43 % at λ/L 1–4): both are said too.
+    assert_eq!(
+        kinds(&s),
+        [
+            "coarse_time_step",
+            "coarse_sections",
+            "unsteady_response",
+            "bow_immersed_in_waves"
+        ]
+    );
     let w = &s["warnings"];
     // Steps per period is T_e/dt with T_e the run's own encounter period.
     let period = s["response"]["encounter_period_s"].as_f64().unwrap();

@@ -297,6 +297,8 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
                 Warning::CoarseSections { .. } => "coarse sections",
                 Warning::SpeedBelowPlaning { .. } => "speed below planing",
                 Warning::Porpoising(_) => "calm run not settled",
+                Warning::UnsteadyResponse { .. } => "no periodic response",
+                Warning::BowImmersedInWaves { .. } => "keel wet to the stem in waves",
             };
             *warnings.lock().unwrap().entry(kind).or_default() += 1;
         }

@@ -101,13 +101,14 @@ const CONVERGE: Sweep = Sweep {
     timing_columns: &["wall_time_s", "relative_cost"],
 };
 
-/// The validation suite at its default (accurate) numerics: 17 calm speeds, then 52 wave runs;
+/// The validation suite at its default (accurate) numerics: 17 calm speeds, then 76 wave runs
+/// (52 at H/B 0.111, 24 for models A and B at H/B 0.222 and 0.333);
 /// killed during the wave runs. Each model's wave table must come out the same.
 const VALIDATE: Sweep = Sweep {
     args: &["validate"],
     csv: "waves-fridsma-b.csv",
     journal: "waves.journal.jsonl",
-    runs: 52,
+    runs: 76,
     timing_columns: &[],
 };
 

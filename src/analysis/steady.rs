@@ -28,9 +28,11 @@
 //! but the change over n cycles does: `r_i^(n)(q) = |q_i − q_{i−n}| / max(|q_{i−n}|, abs_floor)`.
 //! For n = 2 … `max_period_cycles`, the response is steady with period n once K·n consecutive
 //! cycles each agree with the cycle n before (K whole n-cycles repeating), provided the
-//! response is not steady with any shorter period and the last n-cycle is genuinely n-periodic
-//! (some cycle-to-cycle change in it is at least the tolerance; otherwise it is a period-1
-//! state still converging, which the period-1 test will catch). The window is then the last
+//! response is not steady with any shorter period and the last n-cycle is distinctly
+//! n-periodic: some cycle-to-cycle change in it is at least [`SUBHARMONIC_FACTOR`] times the
+//! tolerance (5 % by default). A smaller alternation is taken for a period-1 state still
+//! converging, which the period-1 test will catch (or report as not steady), so that responses
+//! that settle with period 1 keep the window they had before n-periodic detection existed. The window is then the last
 //! (K + 1)·n cycles: K + 1 whole n-cycles, so statistics over it weigh every phase of the
 //! n-cycle equally. Period 1 is tested first and by exactly the rule above, so a response that
 //! settles with period 1 gives the same window as before n-periodic detection existed.
@@ -41,6 +43,10 @@ use super::error::AnalysisError;
 
 /// Longest period (in encounter cycles) the detector can be asked to recognise.
 pub const MAX_PERIOD_CYCLES: usize = 8;
+
+/// An n-periodic state (n ≥ 2) must vary from cycle to cycle by at least this multiple of the
+/// tolerance somewhere in its n-cycle (see the module documentation).
+pub const SUBHARMONIC_FACTOR: f64 = 10.0;
 
 /// Parameters of the steadiness test (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -192,8 +198,9 @@ impl<const N: usize> SteadyDetector<N> {
                 });
             } else {
                 for n in 2..=self.criterion.max_period_cycles {
-                    // Genuinely n-periodic: some lag-1 change in the last n-cycle is large.
-                    let varies = (0..n).any(|j| self.recent_change[(cycle - j) % M] >= tol);
+                    // Distinctly n-periodic: some lag-1 change in the last n-cycle is large.
+                    let varies = (0..n)
+                        .any(|j| self.recent_change[(cycle - j) % M] >= SUBHARMONIC_FACTOR * tol);
                     if self.runs[n - 1] >= k * n && varies {
                         self.window = Some(SteadyWindow {
                             first_cycle: cycle + 1 - (k + 1) * n,

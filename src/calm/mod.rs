@@ -28,6 +28,7 @@ use crate::equilibrium::{Attitude, EquilibriumError, running_attitude};
 use crate::io::case::Case;
 use crate::run::{model_of, rest_attitude};
 use crate::savitsky::{SavitskyInput, SavitskyResult, savitsky};
+use crate::sweep::status::PointStatus;
 use crate::sweep::{self, Outcome, SweepError};
 use crate::waves::Wave;
 use serde::{Deserialize, Serialize};
@@ -54,6 +55,9 @@ pub struct CalmRow {
     pub speed_m_s: f64,
     /// C_v = U/√(gB).
     pub beam_froude: f64,
+    /// `ok`, or `failed` when the model has no result at this speed (`error` says why).
+    #[serde(default)]
+    pub status: PointStatus,
     /// Model's steady running trim θ (deg, bow up).
     pub trim_deg: Option<f64>,
     /// Rise of G above the hull floating at rest (m, up).
@@ -125,6 +129,7 @@ impl CalmRow {
             v_over_sqrt_l: case.v_over_sqrt_l(),
             speed_m_s: case.speed_m_s,
             beam_froude: case.beam_froude(),
+            status: PointStatus::Ok,
             trim_deg: None,
             cg_rise_m: None,
             cg_rise_over_beam: None,
@@ -298,6 +303,9 @@ pub fn calm_row(
         Ok(r) => fill_savitsky(&mut row, &r, rest_heave_m, b),
         Err(e) => row.savitsky_notes = format!("no Savitsky prediction: {e}"),
     }
+    if row.trim_deg.is_none() {
+        row.status = PointStatus::Failed;
+    }
     row
 }
 
@@ -383,6 +391,7 @@ pub fn sweep(
             // calm_row never fails; a journal record of a failure still gives a row.
             Outcome::Failed(msg) => {
                 let mut r = CalmRow::blank(&case_at_speed(case, u), particulars);
+                r.status = PointStatus::Failed;
                 r.error = msg;
                 r
             }

@@ -63,6 +63,9 @@ pub struct CalmSummary {
     pub lowest_porpoising: Option<LowestPorpoising>,
     /// Speeds (V/√L) where the model found no steady attitude, with the reason.
     pub failures: Vec<(f64, String)>,
+    /// Number of speeds with status `failed` (the command then exits with
+    /// [`crate::sweep::status::EXIT_POINTS_FAILED`]).
+    pub points_failed: usize,
     /// Speeds (V/√L) where Savitsky's prediction is outside his stated range or missing.
     pub savitsky_out_of_range: Vec<f64>,
     pub warnings: Vec<String>,
@@ -99,6 +102,11 @@ impl CalmSummary {
             rest_cg_depth_m: sweep.rest.heave_m,
             rest_trim_deg: rest_trim_deg(&sweep.rest),
             lowest_porpoising: lowest(sweep),
+            points_failed: sweep
+                .rows
+                .iter()
+                .filter(|r| r.status == crate::sweep::status::PointStatus::Failed)
+                .count(),
             failures: sweep
                 .rows
                 .iter()

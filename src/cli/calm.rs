@@ -14,6 +14,7 @@ use planing::calm::{CalmRow, sweep};
 use planing::io::case::CaseError;
 use planing::io::output::{create_dir, write_csv, write_json};
 use planing::io::presets;
+use planing::sweep::status::check_points;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -225,11 +226,18 @@ pub fn run(args: &CalmArgs) -> Result<()> {
         ),
     }
     println!(
-        "{} speeds, {:.2} s wall; wrote {}",
+        "{} speeds ({} failed), {:.2} s wall; wrote {}",
         result.rows.len(),
+        summary.points_failed,
         summary.wall_time_s,
         out.display()
     );
+    check_points(
+        summary.points_failed,
+        result.rows.len(),
+        "calm speeds",
+        out.display(),
+    )?;
     Ok(())
 }
 

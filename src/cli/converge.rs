@@ -8,6 +8,7 @@ use clap::Args;
 use planing::integrate::Scheme;
 use planing::io::case::{CaseError, CaseFile, QuadratureKind};
 use planing::io::output::{create_dir, write_csv, write_json, write_text};
+use planing::sweep::status::check_points;
 use planing::sweep::{self, Outcome};
 use planing::verify::converge::{self, ConvergeJob, ConvergeStudy, cost_table, rao_cost};
 use planing::verify::grid::{StudyError, StudyWindow, record_run};
@@ -276,5 +277,6 @@ pub fn run(args: &ConvergeArgs) -> Result<()> {
         );
     }
     println!("wrote {}", out.display());
+    check_points(failed, rows.len(), "convergence runs", out.display())?;
     Ok(())
 }

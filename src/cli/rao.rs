@@ -8,7 +8,8 @@ use planing::io::plot::Figure as _;
 use planing::rao::grid::parse_list;
 use planing::rao::plot::{Curve, rao_panel};
 use planing::rao::{RaoError, RaoStudy, RaoSweep, run_study};
-use planing::reference::{H_OVER_B_MATCH, data_model_for, reference_data};
+use planing::reference::{data_model_for, reference_data};
+use planing::sweep::status::check_points;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -80,6 +81,13 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         out.display(),
         clock.elapsed().as_secs_f64()
     );
+    let (failed, unsteady) = (sweep.failed(), sweep.unsteady());
+    println!(
+        "{} points: {} ok, {unsteady} unsteady (statistics of an unsteady record), {failed} failed",
+        sweep.rows.len(),
+        sweep.rows.len() - failed - unsteady
+    );
+    check_points(failed, sweep.rows.len(), "wave runs", out.display())?;
     Ok(())
 }
 
@@ -100,20 +108,43 @@ fn write_plot(sweep: &RaoSweep, out: &std::path::Path) -> Result<()> {
         })
         .collect();
     let model = data_model_for(&sweep.case);
-    let (fridsma, zarnick) = match model {
-        Some(m) if heights.iter().any(|h| (h - 0.111).abs() <= H_OVER_B_MATCH) => {
-            (data.fridsma(m, 0.111), data.zarnick(m, 0.111))
+    // Overlay the data at every swept height that has any (our copy holds H/B 0.111 only), and
+    // name in the title exactly what is overlaid.
+    let (mut fridsma, mut zarnick, mut overlaid, mut missing) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    if let Some(m) = model {
+        for &h in &heights {
+            let (f, z) = (data.fridsma(m, h), data.zarnick(m, h));
+            if f.is_empty() && z.is_empty() {
+                missing.push(format!("{h:.3}"));
+            } else {
+                overlaid.push(format!("{h:.3}"));
+                fridsma.extend(f);
+                zarnick.extend(z);
+            }
         }
-        _ => (Vec::new(), Vec::new()),
+    }
+    let data_note = match model {
+        None => String::new(),
+        Some(m) => {
+            let mut parts = Vec::new();
+            if !overlaid.is_empty() {
+                parts.push(format!(
+                    "data: Fridsma model {m} (H/B {})",
+                    overlaid.join(", ")
+                ));
+            }
+            if !missing.is_empty() {
+                parts.push(format!("no data at H/B {}", missing.join(", ")));
+            }
+            format!(", {}", parts.join("; "))
+        }
     };
     let title = format!(
-        "{}: β {:.0}°, V/√L {:.2}{}",
+        "{}: β {:.0}°, V/√L {:.2}{data_note}",
         sweep.label,
         sweep.case.hull.deadrise_rad.to_degrees(),
         sweep.case.v_over_sqrt_l(),
-        model.map_or(String::new(), |m| format!(
-            ", data: Fridsma model {m} (H/B 0.111)"
-        ))
     );
     rao_panel(&title, &curves, &fridsma, &zarnick).write_svg_and_png(&out.join("rao"))?;
     Ok(())
@@ -124,12 +155,23 @@ fn print_table(sweep: &RaoSweep) {
         println!("calm condition failed: {e}");
     }
     println!(
-        "{:>7} {:>6} {:>8} {:>7} {:>7} {:>8} {:>8} {:>7} {:>7} {:>6}  stop",
-        "λ/L", "H/B", "ω_e", "heave", "pitch", "φ_z°", "φ_θ°", "CG g", "bow g", "cycles"
+        "{:>7} {:>6} {:>8} {:>7} {:>7} {:>8} {:>8} {:>7} {:>7} {:>6} {:>2} {:>6}  status",
+        "λ/L",
+        "H/B",
+        "ω_e",
+        "heave",
+        "pitch",
+        "φ_z°",
+        "φ_θ°",
+        "CG g",
+        "bow g",
+        "cycles",
+        "n",
+        "air %"
     );
     for r in &sweep.rows {
         println!(
-            "{:>7.3} {:>6.3} {:>8.3} {:>7.3} {:>7.3} {:>8.1} {:>8.1} {:>7.3} {:>7.3} {:>6}  {}{}",
+            "{:>7.3} {:>6.3} {:>8.3} {:>7.3} {:>7.3} {:>8.1} {:>8.1} {:>7.3} {:>7.3} {:>6} {:>2} {:>6.1}  {} ({}){}",
             r.lambda_over_l,
             r.h_over_b,
             r.encounter_frequency_rad_s,
@@ -140,11 +182,14 @@ fn print_table(sweep: &RaoSweep) {
             r.cg_accel_g,
             r.bow_accel_g,
             r.cycles,
+            r.period_cycles,
+            100.0 * r.airborne_fraction,
+            r.status,
             r.stop,
-            if r.error.is_empty() {
+            if r.reason.is_empty() {
                 String::new()
             } else {
-                format!(": {}", r.error)
+                format!(": {}", r.reason)
             }
         );
     }

@@ -8,6 +8,7 @@ use clap::Args;
 use planing::dynamics::State;
 use planing::io::output::{create_dir, write_csv, write_json};
 use planing::strip::{ForceIntegrals, QuadratureChoice};
+use planing::sweep::status::check_points;
 use planing::verify::plots::{distribution_figures, force_convergence_figure};
 use planing::verify::sections::{
     DistributionRow, ForceConvergenceRow, captive_trajectory, distribution_rows, force_convergence,
@@ -244,5 +245,13 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
         );
     }
     println!("wrote {}", out.display());
+    // The force study's trajectory is its one point: when the case's run failed, everything
+    // was written from the captive states and the command says so by its exit code.
+    check_points(
+        usize::from(summary.trajectory.starts_with("captive (run failed")),
+        1,
+        "trajectory runs",
+        out.display(),
+    )?;
     Ok(())
 }

@@ -4,6 +4,7 @@ use anyhow::Result;
 use clap::Args;
 use planing::io::output::{create_dir, write_csv, write_json, write_text};
 use planing::io::plot::Figure as _;
+use planing::sweep::status::check_points;
 use planing::validate::report::{calm_panel, html, wave_panel};
 use planing::validate::{ACCURATE, QUICK, ValidateError, Validation, validate};
 use std::path::{Path, PathBuf};
@@ -41,6 +42,17 @@ pub fn run(args: &ValidateArgs) -> Result<()> {
     write_tables(&v, &args.out)?;
     write_figures(&v, &args.out)?;
     print_summary(&v, &args.out);
+    let (waves_failed, calm_failed, unsteady) = v.point_counts();
+    println!(
+        "points: {waves_failed} of {} wave runs and {calm_failed} of {} calm speeds failed; {unsteady} wave runs unsteady (statistics of an unsteady record)",
+        v.wave_runs, v.calm_runs
+    );
+    check_points(
+        waves_failed + calm_failed,
+        v.wave_runs + v.calm_runs,
+        "validation points",
+        args.out.display(),
+    )?;
     Ok(())
 }
 

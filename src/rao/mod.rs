@@ -12,6 +12,7 @@ pub mod plot;
 use crate::io::case::{Case, CaseError, CaseFile};
 use crate::io::presets::regular_wave;
 use crate::run::{CalmCondition, EquilibriumReport, Response, calm_condition, run_case_with};
+use crate::sweep::status::PointStatus;
 use crate::sweep::{self, Outcome, SweepError};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -52,6 +53,10 @@ pub struct RaoRow {
     pub cycles: usize,
     /// True when the run became steady (otherwise it reached its maximum duration).
     pub converged: bool,
+    /// `ok`, `unsteady` (no periodic state by the maximum duration: the statistics are of an
+    /// unsteady record) or `failed` (no result; `reason` says why).
+    #[serde(default)]
+    pub status: PointStatus,
     /// `steady`, `max_duration`, `disabled` or `failed`.
     pub stop: String,
     pub cg_accel_highest_g: f64,
@@ -66,14 +71,35 @@ pub struct RaoRow {
     /// Standard deviations of the maxima of heave/H and Δpitch/(kH) (cycle-to-cycle spread).
     pub heave_maxima_std: f64,
     pub pitch_maxima_std: f64,
+    /// n: the steady response repeats every n encounter cycles (2: period doubling).
+    #[serde(default)]
+    pub period_cycles: usize,
+    /// Double amplitude over each whole n-cycle (highest maximum less lowest minimum) of
+    /// heave/H and Δpitch/(kH), averaged.
+    #[serde(default)]
+    pub heave_n_cycle_double_amplitude: f64,
+    #[serde(default)]
+    pub pitch_n_cycle_double_amplitude: f64,
+    /// Flights (take-offs) in the analysed window and the fraction of it airborne.
+    #[serde(default)]
+    pub flights: usize,
+    #[serde(default)]
+    pub airborne_fraction: f64,
+    /// Mean over the window's landings of each landing's highest upward acceleration at G and
+    /// at the bow (g); empty without a landing.
+    #[serde(default)]
+    pub reentry_cg_accel_g: Option<f64>,
+    #[serde(default)]
+    pub reentry_bow_accel_g: Option<f64>,
     /// Simulated time when the run stopped, and its wall time (s).
     pub stop_time_s: f64,
     /// Not written (to rao.csv or the journal): a result file must be the same whether the
     /// sweep ran in one go or was resumed (issue 7), and a wall time never is.
     #[serde(skip_serializing, default)]
     pub wall_time_s: f64,
-    /// Why the run failed; empty when it did not.
-    pub error: String,
+    /// Why the run failed, or why it is flagged unsteady; empty when its status is `ok`.
+    #[serde(alias = "error")]
+    pub reason: String,
 }
 
 impl RaoRow {
@@ -82,6 +108,19 @@ impl RaoRow {
             .ok()
             .and_then(|v| v.as_str().map(str::to_owned))
             .unwrap_or_default();
+        let (status, reason) = if r.steady.stop == crate::run::StopReason::MaxDuration {
+            (
+                PointStatus::Unsteady,
+                format!(
+                    "no periodic state (periods up to {} cycles) by the maximum duration: statistics of an unsteady record, last cycle-to-cycle change {:.2} %",
+                    r.steady.max_period_cycles,
+                    100.0 * r.steady.last_relative_change.unwrap_or(f64::NAN)
+                ),
+            )
+        } else {
+            (PointStatus::Ok, String::new())
+        };
+        let flight = r.flight.unwrap_or_default();
         Self {
             lambda_over_l,
             h_over_b,
@@ -94,6 +133,7 @@ impl RaoRow {
             bow_accel_g: r.bow_accel_g,
             cycles: r.cycles,
             converged: r.steady.converged,
+            status,
             stop,
             cg_accel_highest_g: r.cg_accel.highest_g,
             cg_accel_third_g: r.cg_accel.highest_third_g,
@@ -105,9 +145,16 @@ impl RaoRow {
             pitch_mean_level: r.pitch.mean_level,
             heave_maxima_std: r.heave.maxima.std_dev,
             pitch_maxima_std: r.pitch.maxima.std_dev,
+            period_cycles: r.steady.period_cycles,
+            heave_n_cycle_double_amplitude: r.heave_n_cycle_double_amplitude,
+            pitch_n_cycle_double_amplitude: r.pitch_n_cycle_double_amplitude,
+            flights: flight.flights,
+            airborne_fraction: flight.airborne_fraction,
+            reentry_cg_accel_g: flight.reentry_cg_accel_mean_g,
+            reentry_bow_accel_g: flight.reentry_bow_accel_mean_g,
             stop_time_s: r.steady.stop_time_s,
             wall_time_s,
-            error: String::new(),
+            reason,
         }
     }
 
@@ -128,6 +175,7 @@ impl RaoRow {
             bow_accel_g: nan,
             cycles: 0,
             converged: false,
+            status: PointStatus::Failed,
             stop: "failed".to_owned(),
             cg_accel_highest_g: nan,
             cg_accel_third_g: nan,
@@ -139,10 +187,35 @@ impl RaoRow {
             pitch_mean_level: nan,
             heave_maxima_std: nan,
             pitch_maxima_std: nan,
+            period_cycles: 0,
+            heave_n_cycle_double_amplitude: nan,
+            pitch_n_cycle_double_amplitude: nan,
+            flights: 0,
+            airborne_fraction: nan,
+            reentry_cg_accel_g: None,
+            reentry_bow_accel_g: None,
             stop_time_s: nan,
             wall_time_s: nan,
-            error,
+            reason: error,
         }
+    }
+}
+
+impl RaoSweep {
+    /// Points that failed (no result).
+    pub fn failed(&self) -> usize {
+        self.rows
+            .iter()
+            .filter(|r| r.status == PointStatus::Failed)
+            .count()
+    }
+
+    /// Points that ran to the maximum duration without a periodic state.
+    pub fn unsteady(&self) -> usize {
+        self.rows
+            .iter()
+            .filter(|r| r.status == PointStatus::Unsteady)
+            .count()
     }
 }
 

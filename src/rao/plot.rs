@@ -1,9 +1,12 @@
 //! The seed's Figs 16–19 layout: heave RAO, pitch RAO, CG and bow acceleration against λ/L,
 //! one line per computed series, Fridsma's measured and Zarnick's computed points as markers.
+//! Points flagged `unsteady` are drawn again with a marker of their own, and points that
+//! `failed` (no result) are marked on the λ/L axis (at 0), so none silently drops out.
 
 use super::RaoRow;
 use crate::io::plot::{Chart, Panel};
 use crate::reference::WavePoint;
+use crate::sweep::status::PointStatus;
 
 /// One computed curve: legend label and its rows (any order; drawn sorted by λ/L).
 pub struct Curve<'a> {
@@ -58,10 +61,29 @@ pub fn rao_panel(
         .map(|&(name, y_label, model, data)| {
             let mut chart = Chart::new(name, "λ/L", y_label);
             for c in curves {
-                let mut pts: Vec<(f64, f64)> =
-                    c.rows.iter().map(|r| (r.lambda_over_l, model(r))).collect();
-                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                chart = chart.line_markers(c.label.clone(), pts);
+                let points = |keep: &dyn Fn(&RaoRow) -> bool, y: &dyn Fn(&RaoRow) -> f64| {
+                    let mut pts: Vec<(f64, f64)> = c
+                        .rows
+                        .iter()
+                        .filter(|r| keep(r))
+                        .map(|r| (r.lambda_over_l, y(r)))
+                        .filter(|p| p.1.is_finite())
+                        .collect();
+                    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    pts
+                };
+                chart = chart.line_markers(
+                    c.label.clone(),
+                    points(&|r| r.status != PointStatus::Failed, &model),
+                );
+                let unsteady = points(&|r| r.status == PointStatus::Unsteady, &model);
+                if !unsteady.is_empty() {
+                    chart = chart.markers(format!("{}: unsteady record", c.label), unsteady);
+                }
+                let failed = points(&|r| r.status == PointStatus::Failed, &|_| 0.0);
+                if !failed.is_empty() {
+                    chart = chart.markers(format!("{}: failed (at 0)", c.label), failed);
+                }
             }
             for (label, points) in [
                 ("Fridsma (1969), measured", fridsma),

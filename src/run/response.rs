@@ -365,7 +365,10 @@ impl ResponseTracker {
             let count = groups.len().max(1) as f64;
             groups
                 .map(|g| {
-                    let hi = g.iter().map(|e| e.max.value).fold(f64::NEG_INFINITY, f64::max);
+                    let hi = g
+                        .iter()
+                        .map(|e| e.max.value)
+                        .fold(f64::NEG_INFINITY, f64::max);
                     let lo = g.iter().map(|e| e.min.value).fold(f64::INFINITY, f64::min);
                     hi - lo
                 })

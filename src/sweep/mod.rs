@@ -15,6 +15,7 @@
 
 pub mod interrupt;
 pub mod journal;
+pub mod status;
 
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use journal::Journal;

@@ -8,6 +8,7 @@
 use crate::io::case::{CaseError, CaseFile, SpeedSpec};
 use crate::run::calm_condition;
 use crate::savitsky::{SavitskyInput, savitsky};
+use crate::sweep::status::PointStatus;
 use crate::sweep::{self, Outcome, SweepError};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -34,6 +35,9 @@ pub struct CalmRow {
     pub savitsky_resistance_over_weight: f64,
     /// Savitsky's range flags (empty: inside his stated range).
     pub savitsky_notes: String,
+    /// `ok`, or `failed` when the model has no result at this speed (`error` says why).
+    #[serde(default)]
+    pub status: PointStatus,
     /// Why the model or Savitsky failed here (empty: neither did).
     pub error: String,
 }
@@ -86,6 +90,7 @@ fn calm_row(label: &str, file: &CaseFile, v_over_sqrt_l: f64) -> Result<CalmRow,
         savitsky_cg_rise_over_beam: nan,
         savitsky_resistance_over_weight: nan,
         savitsky_notes: String::new(),
+        status: PointStatus::Ok,
         error: String::new(),
     };
     match savitsky(&input) {
@@ -167,6 +172,7 @@ fn failed_row(label: &str, v_over_sqrt_l: f64, error: String) -> CalmRow {
         savitsky_cg_rise_over_beam: nan,
         savitsky_resistance_over_weight: nan,
         savitsky_notes: String::new(),
+        status: PointStatus::Failed,
         error,
     }
 }

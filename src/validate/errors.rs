@@ -100,8 +100,8 @@ pub fn wave_errors(waves: &[WaveStudy], data: &ReferenceData) -> Vec<ErrorStat> 
     for w in waves {
         let Some(m) = w.data_model else { continue };
         for (reference, points) in [
-            (FRIDSMA, data.fridsma(m, H_OVER_B)),
-            (ZARNICK, data.zarnick(m, H_OVER_B)),
+            (FRIDSMA, data.fridsma(m, w.h_over_b)),
+            (ZARNICK, data.zarnick(m, w.h_over_b)),
         ] {
             for (quantity, model_value, data_value) in WAVE_QUANTITIES {
                 let pairs: Vec<(f64, f64, f64)> = points

@@ -61,8 +61,19 @@ pub const QUICK: ValidationNumerics = ValidationNumerics {
 /// Wavelengths of Fridsma's and Zarnick's data (models A and B), always run.
 pub const DATA_LAMBDA_OVER_L: [f64; 6] = [1.0, 1.5, 2.0, 3.0, 4.0, 6.0];
 
-/// Wave height of every wave run: Fridsma's H/B = 0.111 (the seed's Figs 16–19).
+/// Wave height of every model's wave runs: Fridsma's H/B = 0.111 (the seed's Figs 16–19), the
+/// only height at which our copy of his and Zarnick's data has points.
 pub const H_OVER_B: f64 = 0.111;
+
+/// Fridsma's larger wave heights (H ≈ 2 and 3 inches on his 9-inch beam), at which models A
+/// and B are also run over λ/L 1–6 (issue 12): the hull flies and responses may period-double.
+/// Our copy of the data has no measurements at these heights (data/README.md), so they are
+/// reported without a comparison.
+pub const LARGER_H_OVER_B: [f64; 2] = [0.222, 0.333];
+
+/// Wavelengths of the larger-wave runs: Fridsma's tested λ/L 1–6, the grid of his H/B 0.111
+/// data ([`DATA_LAMBDA_OVER_L`]), fixed before any of these runs was made.
+pub const LARGER_WAVES_LAMBDA_OVER_L: [f64; 6] = DATA_LAMBDA_OVER_L;
 
 /// Which particulars a study uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -86,6 +97,8 @@ impl Particulars {
 #[derive(Clone, Debug)]
 pub struct WaveStudy {
     pub sweep: RaoSweep,
+    /// The study's wave height H/B.
+    pub h_over_b: f64,
     /// Fridsma's model letter whose data apply, if any.
     pub data_model: Option<&'static str>,
     pub particulars: Particulars,
@@ -122,6 +135,21 @@ pub struct Validation {
     /// Number of time-marched wave runs and calm speeds.
     pub wave_runs: usize,
     pub calm_runs: usize,
+}
+
+impl Validation {
+    /// Wave runs and calm speeds that failed (no result), and wave runs flagged unsteady.
+    pub fn point_counts(&self) -> (usize, usize, usize) {
+        let waves_failed = self.waves.iter().map(|w| w.sweep.failed()).sum();
+        let unsteady = self.waves.iter().map(|w| w.sweep.unsteady()).sum();
+        let calm_failed = self
+            .calm
+            .iter()
+            .flat_map(|c| &c.rows)
+            .filter(|r| r.status == crate::sweep::status::PointStatus::Failed)
+            .count();
+        (waves_failed, calm_failed, unsteady)
+    }
 }
 
 /// Why the validation could not run.
@@ -289,7 +317,8 @@ pub fn validate(
 
     // Regular waves (seed Figs 16–19), all studies in one parallel sweep.
     let grid = wave_grid(n);
-    let mut wave_specs: Vec<(String, CaseFile, Vec<f64>, Particulars)> = ["a", "b", "j", "m"]
+    type WaveSpec = (String, CaseFile, Vec<f64>, Particulars, f64);
+    let mut wave_specs: Vec<WaveSpec> = ["a", "b", "j", "m"]
         .iter()
         .map(|m| {
             Ok((
@@ -297,21 +326,40 @@ pub fn validate(
                 preset(&format!("fridsma-{m}"))?,
                 grid.clone(),
                 Particulars::SeedTable1,
+                H_OVER_B,
             ))
         })
         .collect::<Result<_, CaseError>>()?;
     for m in ["A", "B"] {
         if let Some(f) = own(m) {
             let label = f.name.clone().unwrap_or_default();
-            wave_specs.push((label, f, DATA_LAMBDA_OVER_L.to_vec(), Particulars::Fridsma));
+            wave_specs.push((
+                label,
+                f,
+                DATA_LAMBDA_OVER_L.to_vec(),
+                Particulars::Fridsma,
+                H_OVER_B,
+            ));
+        }
+    }
+    let larger_grid: Vec<f64> = LARGER_WAVES_LAMBDA_OVER_L.to_vec();
+    for m in ["a", "b"] {
+        for h in LARGER_H_OVER_B {
+            wave_specs.push((
+                format!("fridsma-{m}-h{h:.3}"),
+                preset(&format!("fridsma-{m}"))?,
+                larger_grid.clone(),
+                Particulars::SeedTable1,
+                h,
+            ));
         }
     }
     let rao_studies: Vec<RaoStudy> = wave_specs
         .iter()
-        .map(|(label, f, l, _)| RaoStudy {
+        .map(|(label, f, l, _, h)| RaoStudy {
             label: label.clone(),
             file: f.clone(),
-            h_over_b: vec![H_OVER_B],
+            h_over_b: vec![*h],
             lambda_over_l: l.clone(),
         })
         .collect();
@@ -327,9 +375,10 @@ pub fn validate(
     let waves: Vec<WaveStudy> = sweeps
         .into_iter()
         .zip(&wave_specs)
-        .map(|(sweep, (_, _, _, p))| WaveStudy {
+        .map(|(sweep, (_, _, _, p, h))| WaveStudy {
             data_model: data_model_for(&sweep.case),
             sweep,
+            h_over_b: *h,
             particulars: *p,
         })
         .collect();

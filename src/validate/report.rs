@@ -4,7 +4,7 @@
 
 use super::calm::SETTLE_MISMATCH_DEG;
 use super::errors::{FRIDSMA, ZARNICK};
-use super::{CalmResult, H_OVER_B, Validation, WaveStudy};
+use super::{CalmResult, H_OVER_B, LARGER_H_OVER_B, Validation, WaveStudy};
 use crate::io::plot::Figure as _;
 use crate::io::plot::{Chart, Panel, PlotError};
 use crate::rao::plot::{Curve, rao_panel};
@@ -53,7 +53,8 @@ pub fn html(v: &Validation, command: &str) -> Result<String, PlotError> {
          <h1>Validation of the planing model against Fridsma (1969), Zarnick (1978) and Savitsky (1964)</h1>\
          <p>Fridsma's prismatic models A, B (β = 20°), J (β = 10°) and M (β = 30°) as the seed paper \
          (Kanyoo, Taunton &amp; Blake) simulates them: calm water over speed (its Figs 13–15) and regular \
-         head waves of H/B = {H_OVER_B} over wavelength (its Figs 16–19).</p>\
+         head waves of H/B = {H_OVER_B} over wavelength (its Figs 16–19); models A and B also in Fridsma's larger \
+         waves, H/B = {larger}, over λ/L 1–6, where our copy of the data has no measurements.</p>\
          <p><b>Produced by</b> <code>{}</code> (planing {}), numerics <b>{}</b>: {} with Δt = {} s and {} \
          stations. <b>Wall time {:.1} s</b> on {} worker threads ({} wave runs in {:.1} s, {} calm speeds \
          in {:.1} s).</p>",
@@ -69,6 +70,15 @@ pub fn html(v: &Validation, command: &str) -> Result<String, PlotError> {
         v.waves_wall_s,
         v.calm_runs,
         v.calm_wall_s,
+        larger = LARGER_H_OVER_B.map(|h| format!("{h:.3}")).join(" and "),
+    );
+    let (waves_failed, calm_failed, unsteady) = v.point_counts();
+    let _ = write!(
+        h,
+        "<p><b>Points:</b> {waves_failed} of {} wave runs and {calm_failed} of {} calm speeds failed (no result; \
+         marked <i>failed</i> in the tables and at 0 on the plots); {unsteady} wave runs reached no periodic state by \
+         their maximum duration (<i>unsteady</i>: statistics of an unsteady record, marked on the plots).</p>",
+        v.wave_runs, v.calm_runs
     );
     if n.name != "accurate" {
         h.push_str("<p><b>Reduced numerics: a smoke run, not for conclusions.</b></p>");
@@ -82,7 +92,10 @@ pub fn html(v: &Validation, command: &str) -> Result<String, PlotError> {
         accelerations: mean of the per-encounter-cycle upward peaks at G and at the bow gauge (0.1 L aft of the bow), \
         in g. Phases: first harmonic relative to the wave elevation at G, positive = leads the crest. Each run starts \
         from the calm running attitude, ramps the wave in, and stops when steady (or at its maximum duration; column \
-        <i>stop</i>); statistics over the steady window of <i>cycles</i> encounter cycles.</p>");
+        <i>stop</i>); statistics over the steady window of <i>cycles</i> encounter cycles. A response that repeats \
+        only every <i>n</i> encounter cycles (period doubling) is steady over whole n-cycles. <i>air</i>: the \
+        fraction of the window with the whole hull out of the water; <i>re-entry</i>: the mean over the window's \
+        landings of the highest upward acceleration after each (at G / at the bow).</p>");
     for w in &v.waves {
         wave_section(&mut h, w, v)?;
     }
@@ -138,14 +151,21 @@ pub fn wave_panel(w: &WaveStudy, v: &Validation) -> Panel {
     let s = &w.sweep;
     let c = &s.case;
     let (fridsma, zarnick): (Vec<&WavePoint>, Vec<&WavePoint>) = match w.data_model {
-        Some(m) => (v.data.fridsma(m, H_OVER_B), v.data.zarnick(m, H_OVER_B)),
+        Some(m) => (v.data.fridsma(m, w.h_over_b), v.data.zarnick(m, w.h_over_b)),
         None => (Vec::new(), Vec::new()),
     };
     let title = format!(
-        "{}: β {:.0}°, V/√L {:.1}, H/B {H_OVER_B}",
+        "{}: β {:.0}°, V/√L {:.1}, H/B {:.3}{}",
         s.label,
         c.hull.deadrise_rad.to_degrees(),
-        c.v_over_sqrt_l()
+        c.v_over_sqrt_l(),
+        w.h_over_b,
+        match w.data_model {
+            Some(m) if !(fridsma.is_empty() && zarnick.is_empty()) =>
+                format!(", data: Fridsma and Zarnick, model {m}"),
+            Some(_) => ", no data at this height".to_owned(),
+            None => String::new(),
+        }
     );
     let curve = Curve {
         label: "present".to_owned(),
@@ -158,7 +178,7 @@ fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), Plo
     let s = &w.sweep;
     let c = &s.case;
     let (fridsma, zarnick): (Vec<&WavePoint>, Vec<&WavePoint>) = match w.data_model {
-        Some(m) => (v.data.fridsma(m, H_OVER_B), v.data.zarnick(m, H_OVER_B)),
+        Some(m) => (v.data.fridsma(m, w.h_over_b), v.data.zarnick(m, w.h_over_b)),
         None => (Vec::new(), Vec::new()),
     };
     let _ = write!(
@@ -208,6 +228,15 @@ fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), Plo
             );
         }
     }
+    if w.data_model.is_some() && fridsma.is_empty() && zarnick.is_empty() {
+        let _ = write!(
+            h,
+            "<p class=\"note\">H/B = {:.3}: our copy of Fridsma's (1969) measurements and Zarnick's (1978) \
+             computation has no points at this wave height (data/README.md: H/B 0.111 only), so only the present \
+             model is shown; Fridsma tested these heights.</p>",
+            w.h_over_b
+        );
+    }
     if w.data_model.is_none() {
         h.push_str("<p class=\"note\">No measured or computed data for this model were available (data/README.md: \
                     models J and M regular-wave data not found); the seed's figure shows Fridsma's and Zarnick's \
@@ -223,14 +252,14 @@ fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), Plo
     h.push_str("<table><tr><th>λ/L</th><th>ω_e (rad/s)</th><th>heave</th><th>Fridsma</th><th>Zarnick</th>\
         <th>pitch</th><th>Fridsma</th><th>Zarnick</th><th>CG g</th><th>Fridsma</th><th>bow g</th><th>Fridsma</th>\
         <th>CG highest / ⅓ / ⅒</th><th>bow highest / ⅓ / ⅒</th><th>φ heave°</th><th>φ pitch°</th><th>cycles</th>\
-        <th class=\"l\">stop</th></tr>");
+        <th>n</th><th>air</th><th>re-entry g</th><th class=\"l\">status</th></tr>");
     for r in &s.rows {
         let l = r.lambda_over_l;
         let _ = write!(
             h,
             "<tr><td>{}</td><td>{}</td><td><b>{}</b></td><td>{}</td><td>{}</td><td><b>{}</b></td><td>{}</td><td>{}</td>\
              <td><b>{}</b></td><td>{}</td><td><b>{}</b></td><td>{}</td><td>{} / {} / {}</td><td>{} / {} / {}</td>\
-             <td>{}</td><td>{}</td><td>{}</td><td class=\"l\">{}</td></tr>",
+             <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"l\">{}</td></tr>",
             num(l, 2),
             num(r.encounter_frequency_rad_s, 2),
             num(r.heave_rao, 3),
@@ -252,10 +281,20 @@ fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), Plo
             num(r.heave_phase_deg, 1),
             num(r.pitch_phase_deg, 1),
             r.cycles,
-            if r.error.is_empty() {
-                escape(&r.stop)
+            r.period_cycles,
+            if r.airborne_fraction.is_finite() {
+                format!("{:.1} %", 100.0 * r.airborne_fraction)
             } else {
-                format!("failed: {}", escape(&r.error))
+                "—".to_owned()
+            },
+            match (r.reentry_cg_accel_g, r.reentry_bow_accel_g) {
+                (Some(c), Some(b)) => format!("{c:.2} / {b:.2}"),
+                _ => "—".to_owned(),
+            },
+            if r.reason.is_empty() {
+                format!("{} ({})", r.status, escape(&r.stop))
+            } else {
+                format!("<b>{}</b>: {}", r.status, escape(&r.reason))
             }
         );
     }
@@ -372,8 +411,8 @@ fn calm_table(h: &mut String, c: &CalmResult) {
             num(r.savitsky_cg_rise_over_beam, 3),
             num(r.resistance_over_weight, 3),
             num(r.savitsky_resistance_over_weight, 3),
-            if !r.error.is_empty() && !r.trim_deg.is_finite() {
-                format!("failed: {}", escape(&r.error))
+            if r.status == crate::sweep::status::PointStatus::Failed {
+                format!("<b>failed</b>: {}", escape(&r.error))
             } else if r.stable && (r.settled_trim_deg - r.trim_deg).abs() > SETTLE_MISMATCH_DEG {
                 format!(
                     "yes, but the march settles at trim {:.2}°: the root found is not where it runs",
@@ -409,8 +448,10 @@ fn setup_section(h: &mut String, v: &Validation) {
          <tr><th class=\"l\">wave ramp</th><td class=\"l\">{} encounter periods</td></tr>\
          <tr><th class=\"l\">steady-state stop</th><td class=\"l\">{} consecutive cycles with heave and pitch double \
          amplitude and CG and bow upward peaks each changing by less than {} % from the cycle before; otherwise \
-         the maximum duration (ramp + {} encounter periods), statistics then over the second half of the cycles</td></tr>\
-         <tr><th class=\"l\">wave height</th><td class=\"l\">H/B = {H_OVER_B}</td></tr>\
+         the maximum duration (ramp + {} encounter periods), statistics then over the second half of the cycles \
+         (flagged unsteady); a response repeating every n ≤ 4 cycles is steady when the change over n cycles agrees \
+         for 5 whole n-cycles</td></tr>\
+         <tr><th class=\"l\">wave height</th><td class=\"l\">H/B = {H_OVER_B}; models A and B also at H/B = {} over λ/L = 1, 1.5, 2, 3, 4, 6</td></tr>\
          <tr><th class=\"l\">wavelengths</th><td class=\"l\">λ/L = {:?} (Fridsma's-particulars runs: the data's λ/L only)</td></tr>\
          <tr><th class=\"l\">calm speeds</th><td class=\"l\">V/√L = {:?}</td></tr></table>\
          <p>Model options (MODEL.md's defaults; every run uses these):</p><pre>{}</pre>",
@@ -421,6 +462,7 @@ fn setup_section(h: &mut String, v: &Validation) {
         v.steady_cycles,
         100.0 * v.steady_tolerance,
         crate::io::case::MAX_STEADY_PERIODS,
+        LARGER_H_OVER_B.map(|h| format!("{h:.3}")).join(" and "),
         super::wave_grid(n),
         n.v_over_sqrt_l,
         escape(&model)

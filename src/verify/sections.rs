@@ -16,11 +16,12 @@
 //! spaced in time, so a plain mean of squares).
 
 use crate::dynamics::{PITCH, PlaningModel, State};
+use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::steady_attitude;
 use crate::hull::Zone;
 use crate::io::case::Case;
 use crate::run::{RunError, model_of};
-use crate::simulate::march_with;
+use crate::simulate::{Sample, march_with};
 use crate::strip::{QuadratureChoice, distribution};
 use crate::waves::Wave;
 use serde::Serialize;
@@ -120,8 +121,30 @@ pub fn model_with(case: &Case, choice: QuadratureChoice) -> PlaningModel {
     )
 }
 
+/// The physical envelope a run applies ([`Envelope`]), checked on a march's sample; the first
+/// breach is kept in `outside` and stops the march.
+fn within_envelope(
+    case: &Case,
+    s: &Sample,
+    outside: &mut Option<OutOfEnvelope>,
+) -> ControlFlow<()> {
+    match Envelope::default().check_evaluation(
+        s.t_s,
+        s.state,
+        s.evaluation,
+        case.hull.bow_gauge_x_m(),
+        case.water.gravity_m_s2,
+    ) {
+        Ok(()) => ControlFlow::Continue(()),
+        Err(e) => {
+            *outside = Some(e);
+            ControlFlow::Break(())
+        }
+    }
+}
+
 /// The state of `case` at time `at_s` of its run (its own numerics, from the calm running
-/// attitude with the wave ramped in), or the calm running attitude itself (t = 0) for `None`.
+/// attitude with the wave ramped in, inside the same physical envelope as `run`), or the calm running attitude itself (t = 0) for `None`.
 pub fn state_at(case: &Case, at_s: Option<f64>) -> Result<(f64, State), RunError> {
     let mut model = model_of(case);
     let eq = steady_attitude(&model)?;
@@ -131,9 +154,13 @@ pub fn state_at(case: &Case, at_s: Option<f64>) -> Result<(f64, State), RunError
     };
     let stepping = case.numerics.stepping();
     let samples = (at_s / stepping.sample_dt_s()).round().max(1.0) as u64;
-    let (y, _) = march_with(&mut model, &stepping, 0.0, y0, samples, |_| {
-        ControlFlow::Continue(())
+    let mut outside = None;
+    let (y, _) = march_with(&mut model, &stepping, 0.0, y0, samples, |s| {
+        within_envelope(case, s, &mut outside)
     })?;
+    if let Some(e) = outside {
+        return Err(e.into());
+    }
     Ok((samples as f64 * stepping.sample_dt_s(), y))
 }
 
@@ -158,13 +185,17 @@ pub fn trajectory(
     let every = ((period / per_period.max(1) as f64 / dt).round() as u64).max(1);
     let mut out = Vec::with_capacity(periods * per_period + 2);
     let mut k = 0u64;
+    let mut outside = None;
     march_with(&mut model, &stepping, 0.0, y0, samples, |s| {
         if s.t_s >= t_from && k.is_multiple_of(every) {
             out.push((s.t_s, *s.state));
         }
         k += 1;
-        ControlFlow::Continue(())
+        within_envelope(case, s, &mut outside)
     })?;
+    if let Some(e) = outside {
+        return Err(e.into());
+    }
     Ok(out)
 }
 
