@@ -29,7 +29,7 @@ fn wave_march(bencher: Bencher) {
     let case = common::preset_b_wave(STATIONS, common::LAMBDA_OVER_L, common::H_OVER_B);
     let model = model_of(&case);
     let eq = steady_attitude(&model).expect("preset B has a calm attitude");
-    let y0 = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let y0 = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
     let steps = (common::DURATION_S / common::DT_S).round() as u64;
     let run = |m: &mut planing::dynamics::PlaningModel| {
         march(

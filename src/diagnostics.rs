@@ -299,7 +299,7 @@ mod tests {
             cycles_found: 20,
             growth_ratio: Some(1.0),
             mean_pitch_rad: 0.07,
-            mean_heave_m: 0.0,
+            mean_depth_m: 0.0,
             divergence: None,
         };
         assert!(require_steady(&report(Verdict::Settles), 0.07).is_ok());

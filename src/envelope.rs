@@ -38,7 +38,7 @@ impl Default for Envelope {
 /// A run left the envelope: what, where and when.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error(
-    "{quantity} {value:.3} at t = {time_s:.4} s is outside the model's physical range {range} (heave {:.6} m, pitch {:.3}°, heave velocity {:.4} m/s, pitch rate {:.3}°/s): the run is stopped, not reported",
+    "{quantity} {value:.3} at t = {time_s:.4} s is outside the model's physical range {range} (depth of G {:.6} m, pitch {:.3}°, depth rate {:.4} m/s, pitch rate {:.3}°/s): the run is stopped, not reported",
     state[0], state[1].to_degrees(), state[2], state[3].to_degrees()
 )]
 pub struct OutOfEnvelope {

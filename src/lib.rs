@@ -17,7 +17,7 @@
 //!
 //! | module | concept |
 //! |---|---|
-//! | [`units`] | unit conversions at the edges (degrees, knots, V/√L) |
+//! | [`units`] | unit conversions at the edges (knots, V/√L, beam Froude number) |
 //! | [`water`] | density, viscosity, gravity |
 //! | [`hull`] | prismatic hard-chine geometry and mass properties |
 //! | [`waves`] | calm water, regular linear deep-water head waves, the amplitude ramp |

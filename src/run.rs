@@ -13,7 +13,7 @@ pub use response::{
 };
 
 use crate::analysis::{AnalysisError, SteadyCriterion};
-use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::dynamics::{DEPTH, DEPTH_RATE, Evaluation, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::{
     EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
@@ -25,7 +25,7 @@ use crate::simulate::{MarchError, MarchStats, march_with};
 use crate::waves::Wave;
 use serde::Serialize;
 use std::ops::ControlFlow;
-use std::time::Instant as Clock;
+use std::time::Instant;
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]
@@ -52,7 +52,7 @@ pub enum RunError {
 pub struct EquilibriumReport {
     pub trim_deg: f64,
     /// z_G, depth of G below the calm surface (m, down).
-    pub heave_m: f64,
+    pub depth_m: f64,
     /// Rise of G above its position floating at rest (m, up).
     pub cg_rise_m: f64,
     pub cg_rise_over_beam: f64,
@@ -64,7 +64,7 @@ pub struct EquilibriumReport {
     pub wetted_keel_m: f64,
     pub wetted_keel_over_beam: f64,
     /// Hull at rest: depth of G (m) and trim (deg).
-    pub rest_heave_m: f64,
+    pub rest_depth_m: f64,
     pub rest_trim_deg: f64,
     /// Calm-march verdict: true only when the calm run settles (`verdict` says why not).
     pub stable: bool,
@@ -74,7 +74,7 @@ pub struct EquilibriumReport {
     pub oscillation_period_s: Option<f64>,
     /// Where the calm march settles (mean of its final window).
     pub settled_trim_deg: f64,
-    pub settled_heave_m: f64,
+    pub settled_depth_m: f64,
     /// When the calm run left the first root of the moment balance for another, that root's
     /// trim (deg); the reported attitude is the one it settled on.
     pub first_root_trim_deg: Option<f64>,
@@ -84,10 +84,13 @@ pub struct EquilibriumReport {
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct HistoryRow {
     pub t_s: f64,
-    pub heave_m: f64,
+    /// Rise of G above its calm running position (m, up).
+    pub rise_m: f64,
+    /// Depth of G below the calm surface, z_G (m, down).
     pub cg_depth_m: f64,
     pub pitch_deg: f64,
-    pub heave_vel_m_s: f64,
+    /// Upward velocity of G, −ż_G (m/s, up).
+    pub rise_rate_m_s: f64,
     pub pitch_rate_deg_s: f64,
     pub cg_accel_g: f64,
     pub bow_accel_g: f64,
@@ -154,10 +157,10 @@ pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
     let weight = model.weight_n();
     let e = &eq.evaluation;
     let (st, ct) = eq.attitude.trim_rad.sin_cos();
-    let rise = rest.attitude.heave_m - eq.attitude.heave_m;
+    let rise = rest.attitude.depth_m - eq.attitude.depth_m;
     let report = EquilibriumReport {
         trim_deg: eq.attitude.trim_rad.to_degrees(),
-        heave_m: eq.attitude.heave_m,
+        depth_m: eq.attitude.depth_m,
         cg_rise_m: rise,
         cg_rise_over_beam: rise / case.hull.beam_m,
         resistance_n: e.resistance_n,
@@ -166,7 +169,7 @@ pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
         friction_resistance_over_weight: e.friction_n * ct / weight,
         wetted_keel_m: e.integrals.wetted_keel_m,
         wetted_keel_over_beam: e.integrals.wetted_keel_m / case.hull.beam_m,
-        rest_heave_m: rest.attitude.heave_m,
+        rest_depth_m: rest.attitude.depth_m,
         rest_trim_deg: rest.attitude.trim_rad.to_degrees(),
         stable: stab.verdict == Verdict::Settles,
         verdict: stab.verdict,
@@ -174,7 +177,7 @@ pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
         heave_double_amplitude_m: stab.heave_double_amplitude_m,
         oscillation_period_s: stab.period_s,
         settled_trim_deg: stab.mean_pitch_rad.to_degrees(),
-        settled_heave_m: stab.mean_heave_m,
+        settled_depth_m: stab.mean_depth_m,
         first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),
     };
     Ok((eq, report, stab))
@@ -187,7 +190,7 @@ pub type CalmCondition = (SteadyAttitude, EquilibriumReport, PorpoisingReport);
 
 /// Run a case: calm condition, then the time march (calm or in waves) and its response.
 pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
-    let clock = Clock::now();
+    let clock = Instant::now();
     let calm = calm_condition(case)?;
     let mut result = run_case_with(case, calm)?;
     result.wall_time_s = clock.elapsed().as_secs_f64();
@@ -206,12 +209,12 @@ pub fn steady_criterion(case: &Case) -> Option<SteadyCriterion> {
 /// Run a case from its already computed calm condition (which must be `calm_condition(case)`
 /// or that of a case differing only in its wave). The wall time covers the march and analysis.
 pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunError> {
-    let clock = Clock::now();
+    let clock = Instant::now();
     let (eq, report, stability) = calm;
     let mut model = model_of(case);
     let n = &case.numerics;
     let steps = (n.duration_s / n.dt_s).round() as u64;
-    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let y0: State = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
     let bow_x = case.hull.bow_gauge_x_m();
     let g = case.water.gravity_m_s2;
     let mut signals = Signals::default();
@@ -228,7 +231,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
     }
     let mut history = Vec::with_capacity(cap / n.output_every_steps as usize + 1);
     let mut step = 0u64;
-    let z_eq = eq.attitude.heave_m;
+    let z_eq = eq.attitude.depth_m;
     let wave = case.wave;
     let ramp_s = n.ramp_s;
     let mut tracker = match case.wave {
@@ -270,7 +273,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
             return ControlFlow::Break(());
         }
         signals.t_s.push(s.t_s);
-        signals.heave_up_m.push(z_eq - y[HEAVE]);
+        signals.heave_up_m.push(z_eq - y[DEPTH]);
         signals.pitch_rad.push(y[PITCH]);
         signals.cg_accel_g.push(cg_up);
         signals.bow_accel_g.push(bow_up);
@@ -278,10 +281,10 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         if step.is_multiple_of(n.output_every_steps) {
             history.push(HistoryRow {
                 t_s: s.t_s,
-                heave_m: z_eq - y[HEAVE],
-                cg_depth_m: y[HEAVE],
+                rise_m: z_eq - y[DEPTH],
+                cg_depth_m: y[DEPTH],
                 pitch_deg: y[PITCH].to_degrees(),
-                heave_vel_m_s: -y[HEAVE_VEL],
+                rise_rate_m_s: -y[DEPTH_RATE],
                 pitch_rate_deg_s: y[PITCH_RATE].to_degrees(),
                 cg_accel_g: cg_up,
                 bow_accel_g: bow_up,
@@ -296,7 +299,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         }
         step += 1;
         if let Some(tr) = tracker.as_mut() {
-            match tr.push(s.t_s, z_eq - y[HEAVE], y[PITCH], cg_up, bow_up) {
+            match tr.push(s.t_s, z_eq - y[DEPTH], y[PITCH], cg_up, bow_up) {
                 Ok(true) => return ControlFlow::Break(()),
                 Ok(false) => {}
                 Err(err) => {

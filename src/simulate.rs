@@ -14,7 +14,7 @@
 //! ends of the step), so the analysis gets the evenly spaced samples it needs. [`march_with`]
 //! chooses between the two from a [`Stepping`].
 
-use crate::dynamics::{Evaluation, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::dynamics::{DEPTH_RATE, Evaluation, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::integrate::{
     AdaptiveError, AdaptiveSettings, AdaptiveStepper, FixedStepper, OdeSystem, Scheme,
 };
@@ -29,25 +29,25 @@ pub const MAX_TRIM_RAD: f64 = 45.0 * std::f64::consts::PI / 180.0;
 pub enum MarchError {
     /// The state became NaN or infinite.
     #[error(
-        "run diverged at t = {time_s:.4} s: state became non-finite (heave {:.6} m, pitch {:.4}°, heave velocity {:.4} m/s, pitch rate {:.4}°/s); try a smaller time step",
+        "run diverged at t = {time_s:.4} s: state became non-finite (depth of G {:.6} m, pitch {:.4}°, depth rate {:.4} m/s, pitch rate {:.4}°/s); try a smaller time step",
         state[0], state[1].to_degrees(), state[2], state[3].to_degrees()
     )]
     NonFinite { time_s: f64, state: State },
     /// The trim left ±[`MAX_TRIM_RAD`].
     #[error(
-        "run diverged at t = {time_s:.4} s: trim {:.2}° beyond ±45° (heave {:.6} m, heave velocity {:.4} m/s, pitch rate {:.4}°/s)",
+        "run diverged at t = {time_s:.4} s: trim {:.2}° beyond ±45° (depth of G {:.6} m, depth rate {:.4} m/s, pitch rate {:.4}°/s)",
         state[1].to_degrees(), state[0], state[2], state[3].to_degrees()
     )]
     TrimDiverged { time_s: f64, state: State },
     /// No station is wet: the hull has left the water entirely.
     #[error(
-        "hull left the water at t = {time_s:.4} s (heave {:.6} m, pitch {:.4}°, heave velocity {:.4} m/s, pitch rate {:.4}°/s): the model has no forces but weight there",
+        "hull left the water at t = {time_s:.4} s (depth of G {:.6} m, pitch {:.4}°, depth rate {:.4} m/s, pitch rate {:.4}°/s): the model has no forces but weight there",
         state[0], state[1].to_degrees(), state[2], state[3].to_degrees()
     )]
     LeftWater { time_s: f64, state: State },
     /// The adaptive integrator stopped (a step below its minimum, or bad settings).
     #[error(
-        "adaptive integration stopped at t = {time_s:.4} s (heave {:.6} m, pitch {:.4}°): {source}",
+        "adaptive integration stopped at t = {time_s:.4} s (depth of G {:.6} m, pitch {:.4}°): {source}",
         state[0], state[1].to_degrees()
     )]
     Adaptive {
@@ -123,7 +123,7 @@ impl OdeSystem<4> for Shared<'_> {
             }
             _ => self.model.accelerations(t, y),
         };
-        [y[HEAVE_VEL], y[PITCH_RATE], z_ddot, theta_ddot]
+        [y[DEPTH_RATE], y[PITCH_RATE], z_ddot, theta_ddot]
     }
 }
 
@@ -288,7 +288,7 @@ pub fn march_adaptive(
     }
     let t_end = t0_s + samples as f64 * sample_dt_s;
     let mut f: State = [
-        y[HEAVE_VEL],
+        y[DEPTH_RATE],
         y[PITCH_RATE],
         e0.z_ddot_m_s2,
         e0.theta_ddot_rad_s2,
@@ -406,7 +406,7 @@ mod tests {
         // evaluations below).
         let y0: State = [-0.0165, 0.0745, 0.0, 0.0];
         let (dt, steps) = (0.002, 300u64);
-        for scheme in Scheme::ALL {
+        for scheme in Scheme::SEED {
             let mut m = model();
             let mut plain = Vec::new();
             let mut stepper = FixedStepper::<4>::new(scheme);

@@ -1,5 +1,5 @@
 //! Unit conversions used only at the edges (input and output). Inside the crate everything is
-//! SI with angles in radians; these helpers turn user-facing degrees, knots and Fridsma's
+//! SI with angles in radians; degrees go through `f64::to_radians`/`to_degrees`; these helpers turn knots, the beam Froude number and Fridsma's
 //! speed–length ratio V/√L (V in knots, L in feet) into SI and back.
 
 /// One international knot in m/s.
@@ -8,16 +8,6 @@ pub const KNOT_M_S: f64 = 1852.0 / 3600.0;
 pub const FOOT_M: f64 = 0.3048;
 /// Standard gravity, m/s² (the default; a case may set its own).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
-
-/// Degrees to radians.
-pub fn deg_to_rad(deg: f64) -> f64 {
-    deg.to_radians()
-}
-
-/// Radians to degrees.
-pub fn rad_to_deg(rad: f64) -> f64 {
-    rad.to_degrees()
-}
 
 /// Speed in m/s from Fridsma's speed–length ratio V/√L (V in knots, L in feet).
 pub fn speed_from_v_over_sqrt_l(v_over_sqrt_l: f64, length_m: f64) -> f64 {

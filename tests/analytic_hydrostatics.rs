@@ -26,7 +26,7 @@ fn displaced_volume_equals_the_hulls_for_every_preset() {
         assert!((rest.evaluation.integrals.f_b_n - w).abs() < VOLUME_REL_TOL * w);
         assert!(rest.evaluation.friction_n == 0.0 && rest.evaluation.integrals.f_cfd_n == 0.0);
         assert!(
-            rest.attitude.heave_m.is_finite() && rest.attitude.trim_rad.abs() < 10f64.to_radians()
+            rest.attitude.depth_m.is_finite() && rest.attitude.trim_rad.abs() < 10f64.to_radians()
         );
     }
 }

@@ -5,7 +5,7 @@
 
 use planing::hull::PrismaticHull;
 use planing::model::{AddedMassCoefficient, ModelOptions};
-use planing::strip::{Instant, section_forces};
+use planing::strip::{Snapshot, section_forces};
 use planing::waves::{RegularWave, Wave};
 use std::f64::consts::PI;
 
@@ -27,9 +27,9 @@ fn hull() -> PrismaticHull {
     }
 }
 
-fn instant<'a>(wave: &'a Wave, options: &'a ModelOptions, t: f64, y: [f64; 4]) -> Instant<'a> {
+fn instant<'a>(wave: &'a Wave, options: &'a ModelOptions, t: f64, y: [f64; 4]) -> Snapshot<'a> {
     let (s, c) = y[1].sin_cos();
-    Instant {
+    Snapshot {
         t_s: t,
         x_g_m: 6.0 * t,
         z_g_m: y[0],

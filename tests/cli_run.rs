@@ -29,9 +29,10 @@ fn every_preset_runs_and_writes_history_and_summary() {
         let header = history.lines().next().unwrap();
         for col in [
             "t_s",
-            "heave_m",
+            "rise_m",
+            "cg_depth_m",
             "pitch_deg",
-            "heave_vel_m_s",
+            "rise_rate_m_s",
             "pitch_rate_deg_s",
             "cg_accel_g",
             "bow_accel_g",
@@ -58,7 +59,7 @@ fn every_preset_runs_and_writes_history_and_summary() {
                 .unwrap();
         for key in [
             "trim_deg",
-            "heave_m",
+            "depth_m",
             "cg_rise_m",
             "resistance_over_weight",
             "stable",

@@ -1,4 +1,4 @@
-//! Issue 5 from the command line: `planing converge` (grid, reference, a diverging grid point
+//! From the command line: `planing converge` (grid, reference, a diverging grid point
 //! reported while the study goes on, resume from the journal, bad input) and `planing
 //! sections`, and `run` with the adaptive integrator and the Gauss quadrature.
 

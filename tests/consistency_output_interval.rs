@@ -35,7 +35,7 @@ fn results_do_not_depend_on_the_output_interval() {
             .iter()
             .find(|r| (r.t_s - row.t_s).abs() < 1e-9)
             .unwrap();
-        assert_eq!(twin.heave_m, row.heave_m);
+        assert_eq!(twin.rise_m, row.rise_m);
         assert_eq!(twin.bow_accel_g, row.bow_accel_g);
     }
 }

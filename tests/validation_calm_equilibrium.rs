@@ -41,7 +41,7 @@ fn preset_b_equilibrium_matches_a_long_calm_run() {
         eq.attitude.trim_rad.to_degrees(),
         stab.mean_pitch_rad.to_degrees()
     );
-    assert!((stab.mean_heave_m - eq.attitude.heave_m).abs() < HEAVE_TOL_M);
+    assert!((stab.mean_depth_m - eq.attitude.depth_m).abs() < HEAVE_TOL_M);
     // Fridsma measured 4° for model B (data/fridsma1969_calm_water_A_B.csv, low trust): the
     // model is within half a degree.
     assert!((eq.attitude.trim_rad.to_degrees() - 4.0).abs() < 0.5);

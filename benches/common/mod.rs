@@ -55,7 +55,7 @@ pub fn sampled_states(case: &Case) -> (PlaningModel, Vec<(f64, State)>) {
         Scheme::Rk4,
         DT_S,
         0.0,
-        [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0],
+        [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0],
         steps,
         |s| {
             if s.t_s >= start {

@@ -160,7 +160,7 @@ impl CalmRow {
 }
 
 /// The model's part of a row.
-struct ModelPart {
+struct ModelAtSpeed {
     trim_rad: f64,
     cg_rise_m: f64,
     resistance: (f64, f64, f64),
@@ -198,12 +198,12 @@ pub fn savitsky_input(case: &Case) -> SavitskyInput {
 }
 
 /// The model's steady attitude at `case`'s speed, its CG rise above the rest depth
-/// `rest_heave_m`, resistance parts and calm-march verdict.
-fn model_part(
+/// `rest_depth_m`, resistance parts and calm-march verdict.
+fn model_at_speed(
     case: &Case,
-    rest_heave_m: f64,
+    rest_depth_m: f64,
     settings: &PorpoisingSettings,
-) -> Result<ModelPart, EquilibriumError> {
+) -> Result<ModelAtSpeed, EquilibriumError> {
     let model = model_of(case);
     // Report the equilibrium the calm run settles on (equilibrium::running_attitude).
     let ra = running_attitude(
@@ -216,9 +216,9 @@ fn model_part(
     let w = model.weight_n();
     let e = &eq.evaluation;
     let (st, ct) = eq.attitude.trim_rad.sin_cos();
-    Ok(ModelPart {
+    Ok(ModelAtSpeed {
         trim_rad: eq.attitude.trim_rad,
-        cg_rise_m: rest_heave_m - eq.attitude.heave_m,
+        cg_rise_m: rest_depth_m - eq.attitude.depth_m,
         // MODEL.md "Totals": R_T = (F_h + F_cfd) sinθ + D cosθ.
         resistance: (
             e.resistance_n / w,
@@ -231,17 +231,17 @@ fn model_part(
     })
 }
 
-/// One row: the model and Savitsky at `case`'s speed (calm water). `rest_heave_m` is the depth
+/// One row: the model and Savitsky at `case`'s speed (calm water). `rest_depth_m` is the depth
 /// of G with the hull floating at rest ([`rest_attitude`]); `particulars` labels the row.
 pub fn calm_row(
     case: &Case,
-    rest_heave_m: f64,
+    rest_depth_m: f64,
     settings: &PorpoisingSettings,
     particulars: &str,
 ) -> CalmRow {
     let b = case.hull.beam_m;
     let finite = |x: f64| x.is_finite().then_some(x);
-    let model = model_part(case, rest_heave_m, settings);
+    let model = model_at_speed(case, rest_depth_m, settings);
     let sav = savitsky(&savitsky_input(case));
     let mut row = CalmRow::blank(case, particulars);
     match model {
@@ -295,16 +295,16 @@ pub fn calm_row(
         Err(e) => row.error = format!("steady running attitude: {e}"),
     }
     match sav {
-        Ok(r) => fill_savitsky(&mut row, &r, rest_heave_m, b),
+        Ok(r) => fill_savitsky(&mut row, &r, rest_depth_m, b),
         Err(e) => row.savitsky_notes = format!("no Savitsky prediction: {e}"),
     }
     row
 }
 
-fn fill_savitsky(row: &mut CalmRow, r: &SavitskyResult, rest_heave_m: f64, b: f64) {
+fn fill_savitsky(row: &mut CalmRow, r: &SavitskyResult, rest_depth_m: f64, b: f64) {
     let w = r.resistance_n / r.resistance_over_weight;
     row.savitsky_trim_deg = Some(r.trim_rad.to_degrees());
-    row.savitsky_cg_rise_over_beam = Some(r.cg_rise_m(rest_heave_m) / b);
+    row.savitsky_cg_rise_over_beam = Some(r.cg_rise_m(rest_depth_m) / b);
     row.savitsky_resistance_over_weight = Some(r.resistance_over_weight);
     row.savitsky_pressure_resistance_over_weight = Some(r.pressure_resistance_n / w);
     row.savitsky_friction_resistance_over_weight = Some(r.friction_resistance_n / w);
@@ -369,7 +369,7 @@ pub fn sweep(
         |&u| {
             Ok(calm_row(
                 &case_at_speed(case, u),
-                rest.heave_m,
+                rest.depth_m,
                 settings,
                 particulars,
             ))

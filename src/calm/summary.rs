@@ -96,7 +96,7 @@ impl CalmSummary {
             speeds_m_s: sweep.rows.iter().map(|r| r.speed_m_s).collect(),
             numerics: i.case.numerics,
             porpoising: i.settings.into(),
-            rest_cg_depth_m: sweep.rest.heave_m,
+            rest_cg_depth_m: sweep.rest.depth_m,
             rest_trim_deg: rest_trim_deg(&sweep.rest),
             lowest_porpoising: lowest(sweep),
             failures: sweep

@@ -201,7 +201,7 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
         case.name,
         t,
         own_choice.name(),
-        own_choice.resolution(),
+        own_choice.sections_or_nodes_per_piece(),
         summary.total_force_n,
         summary.f_h_n,
         summary.m_h_n_m

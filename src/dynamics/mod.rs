@@ -6,4 +6,4 @@ pub mod mass_matrix;
 pub mod system;
 
 pub use mass_matrix::MassMatrix;
-pub use system::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+pub use system::{DEPTH, DEPTH_RATE, Evaluation, PITCH, PITCH_RATE, PlaningModel, State};

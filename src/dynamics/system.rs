@@ -15,16 +15,16 @@ use crate::hull::PrismaticHull;
 use crate::integrate::OdeSystem;
 use crate::model::ModelOptions;
 use crate::strip::{
-    ForceIntegrals, GaussPieces, Instant, Quadrature, QuadratureChoice, TransomCorrection,
+    ForceIntegrals, GaussPieces, Quadrature, QuadratureChoice, Snapshot, TransomCorrection,
     integrate, integrate_for_motion,
 };
 use crate::water::Water;
 use crate::waves::{Wave, ramp};
 
 /// Index of each state component.
-pub const HEAVE: usize = 0;
+pub const DEPTH: usize = 0;
 pub const PITCH: usize = 1;
-pub const HEAVE_VEL: usize = 2;
+pub const DEPTH_RATE: usize = 2;
 pub const PITCH_RATE: usize = 3;
 
 /// `(z_G [m, down], θ [rad, bow up], ż_G [m/s], θ̇ [rad/s])`.
@@ -133,15 +133,15 @@ impl PlaningModel {
     }
 
     /// The per-instant context the sections share.
-    pub fn instant(&self, t_s: f64, y: &State) -> Instant<'_> {
+    pub fn snapshot(&self, t_s: f64, y: &State) -> Snapshot<'_> {
         let (sin_theta, cos_theta) = y[PITCH].sin_cos();
-        Instant {
+        Snapshot {
             t_s,
             x_g_m: self.speed_m_s * t_s,
-            z_g_m: y[HEAVE],
+            z_g_m: y[DEPTH],
             sin_theta,
             cos_theta,
-            z_g_dot_m_s: y[HEAVE_VEL],
+            z_g_dot_m_s: y[DEPTH_RATE],
             theta_dot_rad_s: y[PITCH_RATE],
             speed_m_s: self.speed_m_s,
             vcg_m: self.hull.vcg_m,
@@ -155,7 +155,7 @@ impl PlaningModel {
 
     /// Evaluate the equations of motion at `(t, y)`.
     pub fn evaluate(&self, t_s: f64, y: &State) -> Evaluation {
-        let inst = self.instant(t_s, y);
+        let inst = self.snapshot(t_s, y);
         let ig = integrate(&inst, &self.hull, &self.quadrature);
         self.solve(&inst, ig)
     }
@@ -164,14 +164,14 @@ impl PlaningModel {
     /// without the integrals only the diagnostics use (see [`integrate_for_motion`]): what an
     /// integrator's stages need, at about three quarters of the cost.
     pub fn accelerations(&self, t_s: f64, y: &State) -> [f64; 2] {
-        let inst = self.instant(t_s, y);
+        let inst = self.snapshot(t_s, y);
         let ig = integrate_for_motion(&inst, &self.hull, &self.quadrature);
         let e = self.solve(&inst, ig);
         [e.z_ddot_m_s2, e.theta_ddot_rad_s2]
     }
 
     /// Friction, the totals and the 2×2 added-mass system from the integrals `ig` at `inst`.
-    fn solve(&self, inst: &Instant, ig: ForceIntegrals) -> Evaluation {
+    fn solve(&self, inst: &Snapshot, ig: ForceIntegrals) -> Evaluation {
         let (st, ct) = (inst.sin_theta, inst.cos_theta);
         let friction_n = if self.options.friction {
             friction_drag_n(
@@ -185,8 +185,9 @@ impl PlaningModel {
         } else {
             0.0
         };
-        let r_z = self.weight_n() - ct * (ig.f_h_known_n + ig.f_cfd_n) - ig.f_b_n + friction_n * st;
-        let r_theta = ig.m_h_known_n_m + ig.m_cfd_n_m + ig.m_b_n_m
+        let r_z =
+            self.weight_n() - ct * (ig.f_h_no_accel_n + ig.f_cfd_n) - ig.f_b_n + friction_n * st;
+        let r_theta = ig.m_h_no_accel_n_m + ig.m_cfd_n_m + ig.m_b_n_m
             - friction_n * self.hull.friction_lever_m();
         let mm = MassMatrix::new(
             self.hull.mass_kg,
@@ -198,8 +199,8 @@ impl PlaningModel {
         );
         let [z_ddot, theta_ddot] = mm.solve([r_z, r_theta]);
         // F_h and M_h with the acceleration terms m_a (z̈ cosθ − θ̈ x') restored.
-        let f_h = ig.f_h_known_n + z_ddot * ct * ig.c_a - theta_ddot * ig.c_d;
-        let m_h = ig.m_h_known_n_m + z_ddot * ct * ig.c_d - theta_ddot * ig.c_n;
+        let f_h = ig.f_h_no_accel_n + z_ddot * ct * ig.c_a - theta_ddot * ig.c_d;
+        let m_h = ig.m_h_no_accel_n_m + z_ddot * ct * ig.c_d - theta_ddot * ig.c_n;
         Evaluation {
             z_ddot_m_s2: z_ddot,
             theta_ddot_rad_s2: theta_ddot,
@@ -218,7 +219,7 @@ impl PlaningModel {
     #[inline]
     pub fn derivative(&self, t_s: f64, y: &State) -> State {
         let [z_ddot, theta_ddot] = self.accelerations(t_s, y);
-        [y[HEAVE_VEL], y[PITCH_RATE], z_ddot, theta_ddot]
+        [y[DEPTH_RATE], y[PITCH_RATE], z_ddot, theta_ddot]
     }
 
     /// The same model in another sea (the quadrature and its C_tr are kept; a Gauss rule's

@@ -30,7 +30,7 @@ use serde::Serialize;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Attitude {
     /// Depth of G below the calm surface z_G (m, down).
-    pub heave_m: f64,
+    pub depth_m: f64,
     /// Trim θ (rad, bow up).
     pub trim_rad: f64,
 }
@@ -46,9 +46,9 @@ pub struct SteadyAttitude {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EquilibriumError {
     #[error(
-        "no heave balances the weight at trim {trim_deg:.2}° (searched down to {depth_m:.3} m)"
+        "no depth of G balances the weight at trim {trim_deg:.2}° (searched down to {depth_m:.3} m)"
     )]
-    NoHeaveBalance { trim_deg: f64, depth_m: f64 },
+    NoDepthBalance { trim_deg: f64, depth_m: f64 },
     #[error(
         "no trim between {lo_deg}° and {hi_deg}° balances the pitch moment (moment {m_lo_n_m:.4} N m at the low end, {m_hi_n_m:.4} N m at the high end)"
     )]
@@ -65,16 +65,16 @@ pub enum EquilibriumError {
 pub const TRIM_SEARCH_DEG: (f64, f64) = (-10.0, 30.0);
 /// Scan step of the trim bracket search (deg).
 const TRIM_SCAN_STEP_DEG: f64 = 0.25;
-/// Convergence of the nested roots: heave to 1e-9 m, trim to 1e-9 rad (far below the uniform
+/// Convergence of the nested roots: depth to 1e-9 m, trim to 1e-9 rad (far below the uniform
 /// strips' own ±0.02° artefact).
-const HEAVE_TOL_M: f64 = 1e-9;
+const DEPTH_TOL_M: f64 = 1e-9;
 const TRIM_TOL_RAD: f64 = 1e-9;
 
 /// Solve the steady calm-water attitude of `model` (its wave is ignored).
 pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, EquilibriumError> {
     let calm = model.with_wave(Wave::Calm);
     let moment = |theta: f64| -> Result<f64, EquilibriumError> {
-        let z = balance_heave(&calm, theta)?;
+        let z = balance_depth(&calm, theta)?;
         Ok(calm.evaluate(0.0, &[z, theta, 0.0, 0.0]).r_theta_n_m)
     };
     let (lo, hi) = (
@@ -127,10 +127,10 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
             m_hi_n_m: br.fb,
         });
     };
-    let z = balance_heave(&calm, theta)?;
+    let z = balance_depth(&calm, theta)?;
     Ok(SteadyAttitude {
         attitude: Attitude {
-            heave_m: z,
+            depth_m: z,
             trim_rad: theta,
         },
         evaluation: calm.evaluate(0.0, &[z, theta, 0.0, 0.0]),
@@ -139,7 +139,7 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
 
 /// The depth of G at which the vertical forces balance at trim `theta` (calm, at rest in the
 /// body frame).
-pub fn balance_heave(model: &PlaningModel, theta: f64) -> Result<f64, EquilibriumError> {
+pub fn balance_depth(model: &PlaningModel, theta: f64) -> Result<f64, EquilibriumError> {
     let (s, c) = theta.sin_cos();
     let h = &model.hull;
     // Deepest keel point: z_k = z_G − x' sinθ + VCG cosθ over x' in [x_tr, x_bow].
@@ -162,12 +162,12 @@ pub fn balance_heave(model: &PlaningModel, theta: f64) -> Result<f64, Equilibriu
         }
         depth *= 1.6;
     }
-    let br = found.ok_or(EquilibriumError::NoHeaveBalance {
+    let br = found.ok_or(EquilibriumError::NoDepthBalance {
         trim_deg: theta.to_degrees(),
         depth_m: depth,
     })?;
     // The search checked the signs, but an infinite end value makes no usable bracket.
-    find_root(r, br, HEAVE_TOL_M, 200).ok_or(EquilibriumError::NoHeaveBalance {
+    find_root(r, br, DEPTH_TOL_M, 200).ok_or(EquilibriumError::NoDepthBalance {
         trim_deg: theta.to_degrees(),
         depth_m: br.b - br.a,
     })

@@ -12,7 +12,7 @@
 //! march that blows up is **diverged** (unstable, counted as porpoising).
 
 use super::Attitude;
-use crate::dynamics::{HEAVE, PITCH, PlaningModel, State};
+use crate::dynamics::{DEPTH, PITCH, PlaningModel, State};
 use crate::integrate::Scheme;
 use crate::simulate::{MarchError, march};
 use crate::waves::Wave;
@@ -153,12 +153,12 @@ pub struct PorpoisingReport {
     /// quarter): where the run settles or oscillates about, rad.
     pub mean_pitch_rad: f64,
     /// Mean depth of G over the final span, m (down).
-    pub mean_heave_m: f64,
+    pub mean_depth_m: f64,
     /// The march error when diverged.
     pub divergence: Option<String>,
 }
 
-/// Judge a pitch history `pitch_rad` (and heave `heave_m`) sampled at `t_s`, all already cut to
+/// Judge a pitch history `pitch_rad` (and depth of G `depth_m`) sampled at `t_s`, all already cut to
 /// the window after the transient.
 ///
 /// Cycles run between up-crossings of the window's mean. With at least `s.cycles` of them and
@@ -172,7 +172,7 @@ pub struct PorpoisingReport {
 pub fn judge(
     t_s: &[f64],
     pitch_rad: &[f64],
-    heave_m: &[f64],
+    depth_m: &[f64],
     s: &PorpoisingSettings,
 ) -> PorpoisingReport {
     let window_mean = mean(pitch_rad);
@@ -201,7 +201,7 @@ pub fn judge(
     // Samples from time `from` on.
     let since = |from: f64| t_s.partition_point(|&t| t < from);
     let report = |verdict, da, period, tail: usize, growth| {
-        let (z_lo, z_hi) = min_max(&heave_m[tail..]);
+        let (z_lo, z_hi) = min_max(&depth_m[tail..]);
         PorpoisingReport {
             verdict,
             pitch_double_amplitude_rad: da,
@@ -210,7 +210,7 @@ pub fn judge(
             cycles_found: cycles.len(),
             growth_ratio: growth,
             mean_pitch_rad: mean(&pitch_rad[tail..]),
-            mean_heave_m: mean(&heave_m[tail..]),
+            mean_depth_m: mean(&depth_m[tail..]),
             divergence: None,
         }
     };
@@ -265,7 +265,7 @@ pub fn calm_march(
         Vec::with_capacity(capacity),
     );
     let y0: State = [
-        start.heave_m,
+        start.depth_m,
         start.trim_rad + settings.disturbance_rad,
         0.0,
         0.0,
@@ -274,7 +274,7 @@ pub fn calm_march(
     let result = march(&mut calm, scheme, dt_s, 0.0, y0, steps, |s| {
         if step >= first {
             t.push(s.t_s);
-            z.push(s.state[HEAVE]);
+            z.push(s.state[DEPTH]);
             p.push(s.state[PITCH]);
         }
         step += 1;
@@ -295,7 +295,7 @@ fn diverged(e: &MarchError, start: Attitude) -> PorpoisingReport {
         cycles_found: 0,
         growth_ratio: None,
         mean_pitch_rad: start.trim_rad,
-        mean_heave_m: start.heave_m,
+        mean_depth_m: start.depth_m,
         divergence: Some(e.to_string()),
     }
 }

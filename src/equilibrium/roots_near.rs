@@ -8,7 +8,7 @@
 //! equilibrium the calm run settles on: when the run settles more than [`SETTLED_SHIFT_TOL_RAD`]
 //! from the first root, the moment balance is re-solved near where it settled.
 
-use super::{Attitude, SteadyAttitude, balance_heave};
+use super::{Attitude, SteadyAttitude, balance_depth};
 use crate::dynamics::PlaningModel;
 use crate::roots::{Bracket, find_root};
 use crate::waves::Wave;
@@ -30,7 +30,7 @@ const TRIM_TOL_RAD: f64 = 1e-9;
 pub fn attitude_near(model: &PlaningModel, trim_rad: f64) -> Option<SteadyAttitude> {
     let calm = model.with_wave(Wave::Calm);
     let moment = |t: f64| -> Option<f64> {
-        let z = balance_heave(&calm, t).ok()?;
+        let z = balance_depth(&calm, t).ok()?;
         Some(calm.evaluate(0.0, &[z, t, 0.0, 0.0]).r_theta_n_m)
     };
     let n = (2.0 * SEARCH_HALF_WIDTH_RAD / SEARCH_STEP_RAD).round() as usize;
@@ -53,10 +53,10 @@ pub fn attitude_near(model: &PlaningModel, trim_rad: f64) -> Option<SteadyAttitu
         fb: bracket[1].1,
     };
     let theta = find_root(|t| moment(t).unwrap_or(f64::NAN), br, TRIM_TOL_RAD, 200)?;
-    let z = balance_heave(&calm, theta).ok()?;
+    let z = balance_depth(&calm, theta).ok()?;
     Some(SteadyAttitude {
         attitude: Attitude {
-            heave_m: z,
+            depth_m: z,
             trim_rad: theta,
         },
         evaluation: calm.evaluate(0.0, &[z, theta, 0.0, 0.0]),

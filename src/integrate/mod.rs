@@ -1,6 +1,6 @@
 //! Time integrators for first-order ODE systems `y' = f(t, y)` with a small fixed-size state.
 //!
-//! The simulator's state is `[z_G, θ, ż_G, θ̇]` (heave, pitch, heave velocity, pitch rate),
+//! The simulator's state is `[z_G, θ, ż_G, θ̇]` (depth of G, down; pitch, bow up; their rates),
 //! so every integrator here is generic over the state length `N` with `[f64; N]` arrays and
 //! makes no heap allocation per step.
 //!

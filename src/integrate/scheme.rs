@@ -28,8 +28,8 @@ pub enum Scheme {
 const ALLOWED_NAMES: &str = "pce, pca, rk4, rkm, rkf, dopri";
 
 impl Scheme {
-    /// Every scheme, in the order the seed lists them.
-    pub const ALL: [Scheme; 5] = [
+    /// The seed's five fixed-step schemes, in the order it lists them (without Dormand–Prince).
+    pub const SEED: [Scheme; 5] = [
         Scheme::Pce,
         Scheme::Pca,
         Scheme::Rk4,
@@ -37,7 +37,7 @@ impl Scheme {
         Scheme::Rkf,
     ];
 
-    /// The seed's five and the adaptive pair.
+    /// Every scheme: the seed's five, then the adaptive Dormand–Prince pair.
     pub const EVERY: [Scheme; 6] = [
         Scheme::Pce,
         Scheme::Pca,
@@ -83,22 +83,6 @@ impl Scheme {
             Scheme::Rkm => 5,
             Scheme::Rkf => 6,
             Scheme::Dopri => 6,
-        }
-    }
-
-    /// One line for help texts.
-    pub fn description(self) -> &'static str {
-        match self {
-            Scheme::Pce => "Euler predictor + trapezoidal corrector (Heun), 2nd order, 2 f/step",
-            Scheme::Pca => {
-                "Adams-Bashforth-Moulton 4 predictor-corrector (PECE, RK4 start), 4th order, 2 f/step"
-            }
-            Scheme::Rk4 => "classical Runge-Kutta, 4th order, 4 f/step",
-            Scheme::Rkm => "Runge-Kutta-Merson, 4th order, 5 f/step",
-            Scheme::Rkf => "Runge-Kutta-Fehlberg 4(5), 4th-order solution, 6 f/step",
-            Scheme::Dopri => {
-                "Dormand-Prince 5(4), adaptive step with error control (rtol, atol), 6 f/attempt"
-            }
         }
     }
 }
@@ -164,7 +148,7 @@ mod tests {
         );
         assert_eq!(
             Scheme::EVERY[..5],
-            Scheme::ALL,
+            Scheme::SEED,
             "EVERY is the seed's five, then dopri"
         );
     }
@@ -172,9 +156,9 @@ mod tests {
     #[test]
     fn nominal_orders_and_costs() {
         // MODEL.md: Heun is 2nd order, the other four are 4th order.
-        let orders: Vec<u32> = Scheme::ALL.iter().map(|s| s.order()).collect();
+        let orders: Vec<u32> = Scheme::SEED.iter().map(|s| s.order()).collect();
         assert_eq!(orders, [2, 4, 4, 4, 4]);
-        let costs: Vec<u32> = Scheme::ALL
+        let costs: Vec<u32> = Scheme::SEED
             .iter()
             .map(|s| s.rhs_evaluations_per_step())
             .collect();

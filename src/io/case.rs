@@ -130,7 +130,7 @@ pub enum QuadratureKind {
 /// Default Gauss–Legendre nodes per smooth piece. Against 32 nodes per piece (converged to
 /// round-off), 10 put the total force of models J, B and M within 2·10⁻¹⁰ at their calm
 /// attitudes and within 3·10⁻⁶ in steep short waves (H/B 0.333, λ/L 2); rk4 keeps its 4th
-/// order with it (tests/issue_5_time_order.rs).
+/// order with it (tests/time_order_of_accuracy.rs).
 pub const DEFAULT_NODES_PER_PIECE: usize = 10;
 /// Default relative and absolute tolerances of the adaptive integrator (state units: m, rad,
 /// m/s, rad/s).
@@ -319,17 +319,40 @@ impl CaseFile {
         toml::to_string(self).expect("case files serialise")
     }
 
-    /// Validate every value and resolve the case to SI.
+    /// Validate every value and resolve the case to SI, section by section in file order
+    /// (the first invalid field is the one reported).
     pub fn resolve(&self) -> Result<Case, CaseError> {
         if let Some(name) = &self.name {
             check_name(name)?;
         }
-        let w = &self.water;
+        Self::check_water(&self.water)?;
+        let hull = Self::resolve_hull(&self.hull, &self.water)?;
+        let speed_m_s = Self::resolve_speed(&self.speed, &self.hull, &self.water)?;
+        let wave = Self::resolve_wave(self.wave.as_ref(), &self.hull, &self.water, speed_m_s)?;
+        let numerics = Self::resolve_numerics(&self.numerics, &wave, speed_m_s)?;
+        Self::check_model(&self.model)?;
+        Ok(Case {
+            name: self.name.clone().unwrap_or_else(|| "case".to_owned()),
+            hull,
+            speed_m_s,
+            water: self.water,
+            wave,
+            numerics,
+            model: self.model,
+        })
+    }
+
+    /// `[water]`: density, viscosity and gravity positive.
+    fn check_water(w: &Water) -> Result<(), CaseError> {
         positive("water.density_kg_m3", w.density_kg_m3)?;
         positive("water.kinematic_viscosity_m2_s", w.kinematic_viscosity_m2_s)?;
         positive("water.gravity_m_s2", w.gravity_m_s2)?;
+        Ok(())
+    }
 
-        let h = &self.hull;
+    /// `[hull]`: the prism's dimensions, its mass from `mass_kg` or `displacement_m3` (in water
+    /// of density `w`), and the derived mass, weight, inertia and deadrise in radians.
+    fn resolve_hull(h: &HullSpec, w: &Water) -> Result<PrismaticHull, CaseError> {
         positive("hull.length_m", h.length_m)?;
         positive("hull.beam_m", h.beam_m)?;
         if !(h.deadrise_deg > 0.0 && h.deadrise_deg < 60.0) {
@@ -394,7 +417,7 @@ impl CaseFile {
             h.deadrise_deg.to_radians(),
             "angle in radians",
         )?;
-        let hull = PrismaticHull {
+        Ok(PrismaticHull {
             length_m: h.length_m,
             beam_m: h.beam_m,
             deadrise_rad: h.deadrise_deg.to_radians(),
@@ -402,9 +425,11 @@ impl CaseFile {
             vcg_m: h.vcg_m,
             mass_kg,
             gyradius_m: h.gyradius_m,
-        };
+        })
+    }
 
-        let s = &self.speed;
+    /// `[speed]`: exactly one of speed_m_s, v_over_sqrt_l, beam_froude, as m/s.
+    fn resolve_speed(s: &SpeedSpec, h: &HullSpec, w: &Water) -> Result<f64, CaseError> {
         let speed_m_s = match (s.speed_m_s, s.v_over_sqrt_l, s.beam_froude) {
             (Some(v), None, None) => positive("speed.speed_m_s", v)?,
             (None, Some(r), None) => {
@@ -435,8 +460,18 @@ impl CaseFile {
             (None, None) => ("speed.beam_froude", s.beam_froude.unwrap_or(speed_m_s)),
         };
         derived_positive(speed_field, given_speed, speed_m_s, "speed in m/s")?;
+        Ok(speed_m_s)
+    }
 
-        let wave = match &self.wave {
+    /// `[wave]` (absent: calm): height and length, below the breaking limit, with a finite
+    /// encounter period at `speed_m_s`.
+    fn resolve_wave(
+        wave: Option<&WaveSpec>,
+        h: &HullSpec,
+        w: &Water,
+        speed_m_s: f64,
+    ) -> Result<Wave, CaseError> {
+        let wave = match wave {
             None => Wave::Calm,
             Some(ws) => {
                 let height_m = match (ws.height_m, ws.height_over_beam) {
@@ -501,8 +536,16 @@ impl CaseFile {
                 Wave::Regular(rw)
             }
         };
+        Ok(wave)
+    }
 
-        let n = &self.numerics;
+    /// `[numerics]`: the time step, stations, output interval, ramp, duration and step count
+    /// limits, the quadrature and the adaptive settings, for a run in `wave` at `speed_m_s`.
+    fn resolve_numerics(
+        n: &NumericsSpec,
+        wave: &Wave,
+        speed_m_s: f64,
+    ) -> Result<Numerics, CaseError> {
         positive("numerics.dt_s", n.dt_s)?;
         if n.sections < MIN_SECTIONS {
             return Err(CaseError::invalid(
@@ -604,8 +647,24 @@ impl CaseFile {
                 allowed,
             ));
         }
+        Ok(Numerics {
+            integrator: n.integrator,
+            dt_s: n.dt_s,
+            duration_s,
+            sections: n.sections,
+            output_every_steps,
+            output_interval_s: output_every_steps as f64 * n.dt_s,
+            ramp_periods: n.ramp_periods,
+            ramp_s,
+            steady_cycles: n.steady_cycles,
+            steady_tolerance: n.steady_tolerance,
+            quadrature,
+            adaptive,
+        })
+    }
 
-        let m = &self.model;
+    /// `[model]`: the coefficients a user may set, positive or non-negative.
+    fn check_model(m: &ModelOptions) -> Result<(), CaseError> {
         if let AddedMassCoefficient::Constant(c) = m.added_mass_coefficient {
             positive("model.added_mass_coefficient", c)?;
         }
@@ -615,29 +674,7 @@ impl CaseFile {
         )?;
         non_negative("model.buoyancy_factor", m.buoyancy_factor)?;
         non_negative("model.roughness_allowance", m.roughness_allowance)?;
-
-        Ok(Case {
-            name: self.name.clone().unwrap_or_else(|| "case".to_owned()),
-            hull,
-            speed_m_s,
-            water: *w,
-            wave,
-            numerics: Numerics {
-                integrator: n.integrator,
-                dt_s: n.dt_s,
-                duration_s,
-                sections: n.sections,
-                output_every_steps,
-                output_interval_s: output_every_steps as f64 * n.dt_s,
-                ramp_periods: n.ramp_periods,
-                ramp_s,
-                steady_cycles: n.steady_cycles,
-                steady_tolerance: n.steady_tolerance,
-                quadrature,
-                adaptive,
-            },
-            model: *m,
-        })
+        Ok(())
     }
 }
 

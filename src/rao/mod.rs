@@ -16,7 +16,7 @@ use crate::sweep::{self, Outcome, SweepError};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
-use std::time::Instant as Clock;
+use std::time::Instant;
 
 /// Wave height used when neither the command nor the case gives one: Fridsma's H/B = 0.111
 /// (about 1 inch on his 9-inch beam), the height of the seed's Figs 16–19.
@@ -259,7 +259,7 @@ pub fn run_studies(
         "waves",
         |j| {
             let calm = calm[j.study].clone()?;
-            let clock = Clock::now();
+            let clock = Instant::now();
             let result = run_case_with(&j.case, calm).map_err(|e| e.to_string())?;
             let response = result
                 .response

@@ -3,7 +3,7 @@
 //! the quadrature's nodes.
 
 use super::quadrature::Quadrature;
-use super::section::{Instant, SectionForces, section_forces};
+use super::section::{SectionForces, Snapshot, section_forces};
 use super::simd::integrate_uniform;
 use crate::hull::PrismaticHull;
 use serde::Serialize;
@@ -43,9 +43,9 @@ pub struct ForceIntegrals {
     /// `C_R = ∫ C_tr U m_a x'` (kg m²/s).
     pub c_r: f64,
     /// Known part of the hydrodynamic force `∫ C_tr f_h` without the acceleration terms (N).
-    pub f_h_known_n: f64,
+    pub f_h_no_accel_n: f64,
     /// Its moment about G, bow up (N m).
-    pub m_h_known_n_m: f64,
+    pub m_h_no_accel_n_m: f64,
     /// Cross-flow force `F_cfd = ∫ C_tr f_cfd` (N) and moment `M_cfd` (N m).
     pub f_cfd_n: f64,
     pub m_cfd_n_m: f64,
@@ -97,8 +97,8 @@ impl ForceIntegrals {
         self.c_p += wc * uv_slope * x;
         self.c_q += wc * u_ma_wslope * x;
         self.c_r += wc * u_ma * x;
-        self.f_h_known_n += wc * s.f_h_known_n_m;
-        self.m_h_known_n_m += wc * s.f_h_known_n_m * x;
+        self.f_h_no_accel_n += wc * s.f_h_no_accel_n_m;
+        self.m_h_no_accel_n_m += wc * s.f_h_no_accel_n_m * x;
         self.f_cfd_n += wc * s.f_cfd_n_m;
         self.m_cfd_n_m += wc * s.f_cfd_n_m * x;
         let wb = w * c_on_buoyancy;
@@ -114,7 +114,7 @@ impl ForceIntegrals {
 /// the vectorised kernel (`kernel.rs`, the same formulas in structure-of-arrays form); any
 /// other rule visits its nodes one at a time through [`integrate_by_node`].
 #[inline]
-pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> ForceIntegrals {
+pub fn integrate(inst: &Snapshot, hull: &PrismaticHull, quad: &Quadrature) -> ForceIntegrals {
     if let Quadrature::Uniform(strips) = quad {
         return integrate_uniform::<true>(inst, hull, strips);
     }
@@ -122,13 +122,13 @@ pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> For
 }
 
 /// The integrals the equations of motion need, bit for bit as [`integrate`] gives them: C_A,
-/// C_D, C_N, the known hydrodynamic, cross-flow and buoyancy forces and moments, the volume and
+/// C_D, C_N, the hydrodynamic (without the accelerations), cross-flow and buoyancy forces and moments, the volume and
 /// the wetted area and keel length. On uniform strips the other coefficients (C_B, C_C,
 /// C_E … C_H, C_K, C_M, C_O … C_R, which only report how f_h is made up) are not summed and are
 /// NaN; other rules give them all.
 #[inline]
 pub fn integrate_for_motion(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     quad: &Quadrature,
 ) -> ForceIntegrals {
@@ -141,7 +141,7 @@ pub fn integrate_for_motion(
 /// The integrals node by node: [`section_forces`] at each node of `quad`, summed by
 /// [`ForceIntegrals::add`]. The plain statement of what [`integrate`] computes.
 pub fn integrate_by_node(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     quad: &Quadrature,
 ) -> ForceIntegrals {
@@ -167,7 +167,7 @@ pub fn integrate_by_node(
 
 /// Every node's section forces with its weight and C_tr, for sectional distributions.
 pub fn distribution(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     quad: &Quadrature,
 ) -> Vec<(SectionForces, f64, f64)> {

@@ -21,7 +21,7 @@
 //!   and the constant factors of m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g)
 //!   multiply the sums once at the end instead of every station.
 //! - **Only what is asked.** `body::<false>` sums just the integrals the equations of motion
-//!   use (C_A, C_D, C_N, the known forces and moments, the wetted area and length), for an
+//!   use (C_A, C_D, C_N, the forces and moments without the accelerations, the wetted area and length), for an
 //!   integrator's stages; `body::<true>` sums all of C_A … C_R for diagnostics. The shared sums
 //!   are computed identically, so the accelerations agree bit for bit.
 //! - **Instruction sets.** `simd.rs` compiles [`body`] for the baseline, AVX2 and AVX-512F and
@@ -30,7 +30,7 @@
 
 use super::integrals::ForceIntegrals;
 use super::quadrature::UniformStrips;
-use super::section::Instant;
+use super::section::Snapshot;
 use crate::hull::PrismaticHull;
 use crate::model::{CrossflowSign, Immersion};
 use crate::waves::Wave;
@@ -53,7 +53,7 @@ const C_E: usize = 3; // Σ wc ṁ_a V
 const C_F: usize = 4; // Σ wc U V ∂m_a/∂x'
 const C_G: usize = 5; // Σ wc U m_a ∂w_w/∂x'
 const C_H: usize = 6; // Σ wc U m_a
-const F_H: usize = 7; // Σ wc f_h (known part)
+const F_H: usize = 7; // Σ wc f_h without the accelerations
 const F_CFD: usize = 8; // Σ wc f_cfd
 const MOMENTS: usize = 9; // the same nine × x', at MOMENTS + j
 const C_N: usize = 18; // Σ wc m_a x'²
@@ -67,7 +67,7 @@ struct Sums([V; N_SUMS]);
 
 impl Sums {
     /// Lane sums in a fixed pairwise order, scaled by the constant factors left out per station
-    /// (`k1` on everything built from m_a, `k3` on f_cfd, `k4` on f_b), then the integrals.
+    /// (`m_a_factor` on everything built from m_a, `f_cfd_factor` on f_cfd, `f_b_factor` on f_b), then the integrals.
     /// Without `ALL` the coefficients the motion does not need (C_B, C_C, C_E … C_H, C_K,
     /// C_M, C_O … C_R) were not summed and are NaN.
     fn finish<const ALL: bool>(&self, k: &Consts) -> ForceIntegrals {
@@ -77,11 +77,11 @@ impl Sums {
         };
         let s = |j: usize| {
             let scale = match j {
-                F_B | M_B => k.k4,
-                F_CFD => k.k3,
-                j if j == MOMENTS + F_CFD => k.k3,
+                F_B | M_B => k.f_b_factor,
+                F_CFD => k.f_cfd_factor,
+                j if j == MOMENTS + F_CFD => k.f_cfd_factor,
                 VOLUME | HALF_BEAMS | KEEL => 1.0,
-                _ => k.k1,
+                _ => k.m_a_factor,
             };
             let needed = ALL
                 || !matches!(j, C_B | C_C | C_E | C_F | C_G | C_H)
@@ -107,8 +107,8 @@ impl Sums {
             c_p: s(MOMENTS + C_F),
             c_q: s(MOMENTS + C_G),
             c_r: s(MOMENTS + C_H),
-            f_h_known_n: s(F_H),
-            m_h_known_n_m: s(MOMENTS + F_H),
+            f_h_no_accel_n: s(F_H),
+            m_h_no_accel_n_m: s(MOMENTS + F_H),
             f_cfd_n: s(F_CFD),
             m_cfd_n_m: s(MOMENTS + F_CFD),
             f_b_n: s(F_B),
@@ -134,11 +134,13 @@ struct Consts {
     /// `ḋ = dd0 − x' θ̇ cosθ + ζ_t + ζ_x ẋ_k`, `dd0 = ż_G − VCG θ̇ sinθ`; `tdc = θ̇ cosθ`.
     dd0: f64,
     tdc: f64,
-    /// `h = d ih`; `ḣ = ḋ ih + d hd`; `∂h/∂x' = g0 + ζ_x g1` (the immersion rule).
-    ih: f64,
-    hd: f64,
-    g0: f64,
-    g1: f64,
+    /// The immersion rule (MODEL.md, `h = d / cosθ` or `d cosθ`) as factors:
+    /// `h = d · h_per_d`; `ḣ = ḋ · h_per_d + d · h_rate_per_d` (the θ̇ term of ḣ);
+    /// `∂h/∂x' = dh_dx_keel + ζ_x · dh_dx_per_zeta_x` (keel slope, wave slope).
+    h_per_d: f64,
+    h_rate_per_d: f64,
+    dh_dx_keel: f64,
+    dh_dx_per_zeta_x: f64,
     /// U0 cosθ and U0 sinθ.
     uct: f64,
     ust: f64,
@@ -150,12 +152,13 @@ struct Consts {
     half_beam: f64,
     beam: f64,
     ar0: f64,
-    /// `m_a = k1 b²`, `ṁ_a = k1 · 2b ḃ`, `∂m_a/∂x' = k1 · 2b ∂b/∂x'` (k1 = C_m π ρ / 2);
-    /// `f_cfd = k3 b V²` (k3 = C_DC cosβ ρ); `f_b = k4 A` (k4 = a_bf ρ g). The stations sum
-    /// without these factors; [`Sums::finish`] applies them once.
-    k1: f64,
-    k3: f64,
-    k4: f64,
+    /// `m_a = m_a_factor b²`, `ṁ_a = m_a_factor · 2b ḃ`, `∂m_a/∂x' = m_a_factor · 2b ∂b/∂x'`
+    /// (`m_a_factor = C_m π ρ / 2`); `f_cfd = f_cfd_factor b V²` (`f_cfd_factor = C_DC cosβ ρ`);
+    /// `f_b = f_b_factor A` (`f_b_factor = a_bf ρ g`). The stations sum without these factors;
+    /// [`Sums::finish`] applies them once.
+    m_a_factor: f64,
+    f_cfd_factor: f64,
+    f_b_factor: f64,
     exit_rule: bool,
     signed: bool,
     transom_on_buoyancy: bool,
@@ -167,11 +170,11 @@ struct Consts {
 }
 
 impl Consts {
-    fn new(inst: &Instant, hull: &PrismaticHull) -> Self {
+    fn new(inst: &Snapshot, hull: &PrismaticHull) -> Self {
         let o = inst.options;
         let (st, ct, td) = (inst.sin_theta, inst.cos_theta, inst.theta_dot_rad_s);
         let shape = hull.section_at(0.0);
-        let (ih, hd, g0, g1) = match o.immersion {
+        let (h_per_d, h_rate_per_d, dh_dx_keel, dh_dx_per_zeta_x) = match o.immersion {
             Immersion::Normal => (1.0 / ct, st * td / (ct * ct), -st / ct, 1.0),
             Immersion::Cos => (ct, -st * td, -st * ct, ct * ct),
         };
@@ -215,10 +218,10 @@ impl Consts {
             tds: td * st,
             dd0: inst.z_g_dot_m_s - inst.vcg_m * st * td,
             tdc: ct * td,
-            ih,
-            hd,
-            g0,
-            g1,
+            h_per_d,
+            h_rate_per_d,
+            dh_dx_keel,
+            dh_dx_per_zeta_x,
             uct: inst.speed_m_s * ct,
             ust: inst.speed_m_s * st,
             hc,
@@ -228,9 +231,9 @@ impl Consts {
             half_beam,
             beam,
             ar0: hc * half_beam - beam * hc,
-            k1: cm * 0.5 * PI * rho,
-            k3: o.crossflow_drag_coefficient * cos_deadrise * rho,
-            k4: o.buoyancy_factor * rho * inst.gravity_m_s2,
+            m_a_factor: cm * 0.5 * PI * rho,
+            f_cfd_factor: o.crossflow_drag_coefficient * cos_deadrise * rho,
+            f_b_factor: o.buoyancy_factor * rho * inst.gravity_m_s2,
             exit_rule: o.exit_rule,
             signed: o.crossflow_sign == CrossflowSign::Signed,
             transom_on_buoyancy: o.transom_on_buoyancy,
@@ -243,7 +246,7 @@ impl Consts {
 /// The whole kernel; inlined into each instruction set's entry point in `simd.rs`.
 #[inline(always)]
 pub(super) fn body<const ALL: bool>(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -293,7 +296,7 @@ impl Phase {
     /// Move to the chunk that starts at station index `j0`, position `x0`: exact there (the
     /// reference's own argument) every [`ANCHOR_STATIONS`], else one chunk's rotation on.
     #[inline(always)]
-    fn move_to_chunk(&mut self, inst: &Instant, j0: usize, x0: f64) {
+    fn move_to_chunk(&mut self, inst: &Snapshot, j0: usize, x0: f64) {
         if j0.is_multiple_of(ANCHOR_STATIONS) {
             let xk = inst.x_g_m + x0 * inst.cos_theta + inst.vcg_m * inst.sin_theta;
             let (mut s0, mut c0) = (self.k * xk + self.om * inst.t_s).sin_cos();
@@ -316,7 +319,7 @@ impl Phase {
 
 #[inline(always)]
 fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
-    inst: &Instant,
+    inst: &Snapshot,
     k: &Consts,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -388,7 +391,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         } else {
             zk
         };
-        h[l] = d[l] * k.ih;
+        h[l] = d[l] * k.h_per_d;
         any_wet |= valid[l] & (h[l] > 0.0);
     }
     if !any_wet {
@@ -430,8 +433,8 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         };
         // ḋ, ḣ and ∂h/∂x'.
         let d_dot = k.dd0 - x * k.tdc + zeta_t + zeta_x * x_dot;
-        let h_dot = d_dot * k.ih + d * k.hd;
-        let dh_dx = k.g0 + zeta_x * k.g1;
+        let h_dot = d_dot * k.h_per_d + d * k.h_rate_per_d;
+        let dh_dx = k.dh_dx_keel + zeta_x * k.dh_dx_per_zeta_x;
         // Wetted half-beam b and area A (the three zones), ḃ and ∂b/∂x' (chine dry only).
         let b = if chine_dry { h * k.cot } else { k.half_beam };
         let area = if chine_dry {
@@ -444,24 +447,24 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         } else {
             (0.0, 0.0)
         };
-        // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x', all over k1.
+        // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x', all over m_a_factor.
         let m_a = b * b;
         let m_a_dot = b * b_dot2;
         let m_a_slope = b * b_slope2;
-        // Relative velocities U, V, the known part of V̇ and ∂V/∂x'.
+        // Relative velocities U, V, V̇ without the accelerations and ∂V/∂x'.
         let rel = k.z_dot - ww;
         let u = k.uct - rel * k.st;
         let v = k.ust + rel * k.ct - k.td * x;
-        let v_dot_known = k.td * u - ww_dot * k.ct;
+        let v_dot_no_accel = k.td * u - ww_dot * k.ct;
         // ∂V/∂x' = −θ̇ − cosθ ∂w_w/∂x' (MODEL.md), with ∂w_w/∂x' = cosθ ∂w_w/∂x already.
         let dv_dx = -k.td - k.ct * ww_slope;
-        // f_h (known part, over k1), f_cfd (over k3), f_b (over k4).
+        // f_h without the accelerations (over m_a_factor), f_cfd (over f_cfd_factor), f_b (over f_b_factor).
         let momentum = if k.exit_rule & (h_dot < 0.0) {
             0.0
         } else {
             m_a_dot * v
         };
-        let f_h = momentum + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
+        let f_h = momentum + m_a * v_dot_no_accel - u * (v * m_a_slope + m_a * dv_dx);
         let v2 = v * if k.signed { v.abs() } else { v };
         let f_cfd = b * v2;
         let f_b = area;

@@ -18,6 +18,6 @@ pub use integrals::{
 };
 pub use pieces::GaussPieces;
 pub use quadrature::{Quadrature, QuadratureChoice, UniformStrips};
-pub use section::{Instant, SectionForces, section_forces};
+pub use section::{SectionForces, Snapshot, section_forces};
 pub use simd::{SimdPath, simd_path};
 pub use transom::TransomCorrection;

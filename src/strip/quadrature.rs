@@ -74,7 +74,7 @@ pub enum QuadratureChoice {
 
 impl QuadratureChoice {
     /// The resolution parameter: stations for uniform strips, nodes per piece for Gauss.
-    pub fn resolution(&self) -> usize {
+    pub fn sections_or_nodes_per_piece(&self) -> usize {
         match *self {
             QuadratureChoice::Uniform { sections } => sections,
             QuadratureChoice::Gauss { nodes_per_piece } => nodes_per_piece,

@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 /// What every station shares at one instant: the body's attitude and velocities, the wave and
 /// the ramp, and the constants of the run. Built once per right-hand-side evaluation.
 #[derive(Clone, Copy, Debug)]
-pub struct Instant<'a> {
+pub struct Snapshot<'a> {
     /// Time t (s).
     pub t_s: f64,
     /// Earth x of G, `x_G = U0 t` (m).
@@ -19,7 +19,7 @@ pub struct Instant<'a> {
     /// sin θ, cos θ of the trim θ (bow up).
     pub sin_theta: f64,
     pub cos_theta: f64,
-    /// Heave velocity ż_G (m/s, down).
+    /// Depth rate of G, ż_G (m/s, down).
     pub z_g_dot_m_s: f64,
     /// Pitch rate θ̇ (rad/s, bow up).
     pub theta_dot_rad_s: f64,
@@ -51,7 +51,7 @@ pub struct KeelPoint {
     pub wave: WavePoint,
 }
 
-impl Instant<'_> {
+impl Snapshot<'_> {
     /// The keel point of station `x_m` (MODEL.md: `x_k`, `z_k`, `d`).
     #[inline]
     pub fn keel_point(&self, x_m: f64) -> KeelPoint {
@@ -84,7 +84,7 @@ impl Instant<'_> {
 }
 
 /// Everything one section contributes, per unit length, at one instant. Forces are positive
-/// up (normal to the keel for f_h, f_cfd; vertical for f_b). `f_h_known` omits the part of
+/// up (normal to the keel for f_h, f_cfd; vertical for f_b). `f_h_no_accel` omits the part of
 /// `m_a V̇` that holds the unknown accelerations, `m_a (z̈_G cosθ − θ̈ x')`, which the 2×2
 /// added-mass system carries instead.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -111,7 +111,7 @@ pub struct SectionForces {
     /// `ṁ_a V` as it enters f_h (zero where the exit rule drops it) (N/m).
     pub momentum_rate_n_m: f64,
     /// f_h without the acceleration terms (N/m).
-    pub f_h_known_n_m: f64,
+    pub f_h_no_accel_n_m: f64,
     /// Cross-flow drag f_cfd (N/m).
     pub f_cfd_n_m: f64,
     /// Buoyancy f_b (N/m).
@@ -120,7 +120,7 @@ pub struct SectionForces {
 
 /// Evaluate the section at body station `x_m` of shape `shape` at instant `inst`.
 #[inline]
-pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> SectionForces {
+pub fn section_forces(inst: &Snapshot, shape: &SectionShape, x_m: f64) -> SectionForces {
     let o = inst.options;
     let (st, ct) = (inst.sin_theta, inst.cos_theta);
     let kp = inst.keel_point(x_m);
@@ -182,11 +182,11 @@ pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> Section
         (0.0, 0.0, 0.0)
     };
 
-    // Relative velocities U (tangential), V (normal) and the known part of V̇, ∂V/∂x'.
+    // Relative velocities U (tangential), V (normal) and V̇ without the accelerations, ∂V/∂x'.
     let rel = inst.z_g_dot_m_s - ww;
     let u = inst.speed_m_s * ct - rel * st;
     let v = inst.speed_m_s * st + rel * ct - td * x_m;
-    let v_dot_known = -ww_dot * ct + td * u;
+    let v_dot_no_accel = -ww_dot * ct + td * u;
     // ∂V/∂x' = −θ̇ − cosθ ∂w_w/∂x' (MODEL.md), with ∂w_w/∂x' = cosθ ∂w_w/∂x already.
     let dv_dx = -td - ct * ww_slope;
 
@@ -196,7 +196,7 @@ pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> Section
     } else {
         m_a_dot * v
     };
-    let f_h_known = momentum_rate + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
+    let f_h_no_accel = momentum_rate + m_a * v_dot_no_accel - u * (v * m_a_slope + m_a * dv_dx);
 
     // Cross-flow drag f_cfd = C_DC cosβ ρ b V² (or V|V|) and buoyancy f_b = a_bf ρ g A.
     let v2 = match o.crossflow_sign {
@@ -221,7 +221,7 @@ pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> Section
         orbital_rate_m_s2: ww_dot,
         orbital_slope_1_s: ww_slope,
         momentum_rate_n_m: momentum_rate,
-        f_h_known_n_m: f_h_known,
+        f_h_no_accel_n_m: f_h_no_accel,
         f_cfd_n_m: f_cfd,
         f_b_n_m: f_b,
     }

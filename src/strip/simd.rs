@@ -8,7 +8,7 @@
 use super::integrals::ForceIntegrals;
 use super::kernel::body;
 use super::quadrature::UniformStrips;
-use super::section::Instant;
+use super::section::Snapshot;
 use crate::hull::PrismaticHull;
 use std::sync::OnceLock;
 
@@ -66,7 +66,7 @@ pub fn simd_path() -> SimdPath {
 /// The integrals of `inst` over `strips` on the chosen path; with `ALL` false only those the
 /// motion needs (the others NaN, see `kernel.rs`).
 pub(crate) fn integrate_uniform<const ALL: bool>(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -76,7 +76,7 @@ pub(crate) fn integrate_uniform<const ALL: bool>(
 /// The integrals on path `p`, which the CPU must support (as [`simd_path`] guarantees).
 fn integrate_on<const ALL: bool>(
     p: SimdPath,
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -94,7 +94,7 @@ fn integrate_on<const ALL: bool>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 fn integrate_avx512<const ALL: bool>(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -104,7 +104,7 @@ fn integrate_avx512<const ALL: bool>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn integrate_avx2<const ALL: bool>(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -170,7 +170,7 @@ mod tests {
                 for i in 0..16 {
                     let t = 0.15 * i as f64;
                     let y = [-0.01 + 0.001 * i as f64, 0.07, 0.1, -0.3];
-                    let inst = model.instant(t, &y);
+                    let inst = model.snapshot(t, &y);
                     let h = &model.hull;
                     let base = integrate_on::<true>(SimdPath::Portable, &inst, h, strips);
                     let motion = integrate_on::<false>(SimdPath::Portable, &inst, h, strips);
@@ -187,8 +187,8 @@ mod tests {
                         (motion.c_a, base.c_a),
                         (motion.c_d, base.c_d),
                         (motion.c_n, base.c_n),
-                        (motion.f_h_known_n, base.f_h_known_n),
-                        (motion.m_h_known_n_m, base.m_h_known_n_m),
+                        (motion.f_h_no_accel_n, base.f_h_no_accel_n),
+                        (motion.m_h_no_accel_n_m, base.m_h_no_accel_n_m),
                         (motion.f_cfd_n, base.f_cfd_n),
                         (motion.m_cfd_n_m, base.m_cfd_n_m),
                         (motion.f_b_n, base.f_b_n),

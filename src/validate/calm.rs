@@ -91,7 +91,7 @@ fn calm_row(label: &str, file: &CaseFile, v_over_sqrt_l: f64) -> Result<CalmRow,
     match savitsky(&input) {
         Ok(s) => {
             row.savitsky_trim_deg = s.trim_rad.to_degrees();
-            row.savitsky_cg_rise_over_beam = (eq.rest_heave_m - s.cg_depth_m) / h.beam_m;
+            row.savitsky_cg_rise_over_beam = (eq.rest_depth_m - s.cg_depth_m) / h.beam_m;
             row.savitsky_resistance_over_weight = s.resistance_over_weight;
             row.savitsky_notes = s.range_notes.join("; ");
         }

@@ -9,7 +9,7 @@
 //! interpolation error; otherwise the histories are interpolated linearly.
 
 use crate::analysis::{AnalysisError, Cursor, ExtremaStatistics, Series};
-use crate::dynamics::{HEAVE, PITCH, PlaningModel, State};
+use crate::dynamics::{DEPTH, PITCH, PlaningModel, State};
 use crate::equilibrium::steady_attitude;
 use crate::io::case::Case;
 use crate::run::{MIN_RESPONSE_CYCLES, RunError, model_of};
@@ -17,7 +17,7 @@ use crate::simulate::march_with;
 use crate::waves::Wave;
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
-use std::time::Instant as Clock;
+use std::time::Instant;
 
 /// The window and grid of a study, and the normalisers of its signals.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -151,7 +151,7 @@ pub struct RunRecord {
 
 /// Stations one pass of `model`'s quadrature visits at `(t, y)`.
 pub fn stations_at(model: &PlaningModel, t_s: f64, y: &State) -> usize {
-    let inst = model.instant(t_s, y);
+    let inst = model.snapshot(t_s, y);
     let mut n = 0;
     model
         .quadrature
@@ -163,7 +163,7 @@ pub fn stations_at(model: &PlaningModel, t_s: f64, y: &State) -> usize {
 pub fn record_run(case: &Case, window: &StudyWindow) -> Result<RunRecord, RunError> {
     let mut model = model_of(case);
     let eq = steady_attitude(&model)?;
-    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let y0: State = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
     let stations = stations_at(&model, 0.0, &y0);
     let stepping = case.numerics.stepping();
     let dt = stepping.sample_dt_s();
@@ -175,12 +175,12 @@ pub fn record_run(case: &Case, window: &StudyWindow) -> Result<RunRecord, RunErr
     let mut sig: [Vec<f64>; 4] = std::array::from_fn(|_| Vec::with_capacity(kept));
     let bow_x = case.hull.bow_gauge_x_m();
     let g = case.water.gravity_m_s2;
-    let clock = Clock::now();
+    let clock = Instant::now();
     let (_, stats) = march_with(&mut model, &stepping, 0.0, y0, samples, |s| {
         if s.t_s >= keep_from {
             let e = s.evaluation;
             t_s.push(s.t_s);
-            sig[0].push(-s.state[HEAVE] / window.heave_scale_m);
+            sig[0].push(-s.state[DEPTH] / window.heave_scale_m);
             sig[1].push(s.state[PITCH] / window.pitch_scale_rad);
             sig[2].push(-e.z_ddot_m_s2 / g);
             sig[3].push(-PlaningModel::station_acceleration_m_s2(bow_x, s.state[PITCH], e) / g);

@@ -65,14 +65,14 @@ pub fn distribution_rows(
     y: &State,
 ) -> Vec<DistributionRow> {
     let e = model.evaluate(t_s, y);
-    let inst = model.instant(t_s, y);
+    let inst = model.snapshot(t_s, y);
     let ct = inst.cos_theta;
     let on_buoyancy = model.options.transom_on_buoyancy;
     distribution(&inst, &model.hull, &model.quadrature)
         .into_iter()
         .map(|(s, w, c_tr)| {
             let accel = s.added_mass_kg_m * (e.z_ddot_m_s2 * ct - e.theta_ddot_rad_s2 * s.x_m);
-            let f_h = c_tr * (s.f_h_known_n_m + accel);
+            let f_h = c_tr * (s.f_h_no_accel_n_m + accel);
             let f_cfd = c_tr * s.f_cfd_n_m;
             let f_b = if on_buoyancy { c_tr } else { 1.0 } * s.f_b_n_m;
             let zone = if s.immersion_m <= 0.0 {
@@ -82,7 +82,7 @@ pub fn distribution_rows(
             };
             DistributionRow {
                 quadrature: choice.name(),
-                sections: choice.resolution(),
+                sections: choice.sections_or_nodes_per_piece(),
                 x_m: s.x_m,
                 weight_m: w,
                 c_tr,
@@ -125,7 +125,7 @@ pub fn model_with(case: &Case, choice: QuadratureChoice) -> PlaningModel {
 pub fn state_at(case: &Case, at_s: Option<f64>) -> Result<(f64, State), RunError> {
     let mut model = model_of(case);
     let eq = steady_attitude(&model)?;
-    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let y0: State = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
     let Some(at_s) = at_s.filter(|&t| t > 0.0) else {
         return Ok((0.0, y0));
     };
@@ -149,7 +149,7 @@ pub fn trajectory(
     };
     let mut model = model_of(case);
     let eq = steady_attitude(&model)?;
-    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let y0: State = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
     let stepping = case.numerics.stepping();
     let dt = stepping.sample_dt_s();
     let period = w.encounter_period_s(case.speed_m_s);

@@ -48,7 +48,7 @@ pub(super) fn observed_orders(dt_coarse: f64, mut error: impl FnMut(f64) -> f64)
 /// Every scheme on problem `p`: the failures as readable lines.
 fn order_failures<const N: usize>(p: &ReferenceProblem<N>) -> Vec<String> {
     let mut failures = Vec::new();
-    for scheme in Scheme::ALL {
+    for scheme in Scheme::SEED {
         let nominal = f64::from(scheme.order());
         let orders = observed_orders(p.dt_coarse_s, |dt| max_global_error(p, scheme, dt));
         if orders.iter().any(|o| (o - nominal).abs() >= ORDER_BAND) {

@@ -1,4 +1,4 @@
-//! Issue 4 end to end: steady-state stopping of real wave runs, the response against Fridsma's
+//! Steady-state stopping of real wave runs, the response against Fridsma's
 //! measurement, and the long-wave limit (MODEL.md, "Post-processing that the seed defines").
 
 use planing::io::case::CaseFile;

@@ -1,8 +1,8 @@
-//! Issue 5: adaptive time stepping (Dormand–Prince 5(4)) as a further integrator: the march
+//! Adaptive time stepping (Dormand–Prince 5(4)) as a further integrator: the march
 //! samples on a fixed grid, agrees with a fine fixed-step run, counts its steps, rejections and
 //! evaluations, and reports a step that cannot meet the tolerance.
 
-use planing::dynamics::{HEAVE, PITCH, PlaningModel, State};
+use planing::dynamics::{DEPTH, PITCH, PlaningModel, State};
 use planing::equilibrium::steady_attitude;
 use planing::integrate::{AdaptiveSettings, Scheme};
 use planing::io::presets;
@@ -29,7 +29,7 @@ fn model_b_in_waves(choice: QuadratureChoice) -> (PlaningModel, State) {
         case.numerics.ramp_s,
     );
     let eq = steady_attitude(&m).unwrap().attitude;
-    (m, [eq.heave_m, eq.trim_rad, 0.0, 0.0])
+    (m, [eq.depth_m, eq.trim_rad, 0.0, 0.0])
 }
 
 fn settings(rtol: f64) -> AdaptiveSettings {
@@ -57,7 +57,7 @@ fn adaptive_samples(
         y0,
         samples,
         |s| {
-            out.push((s.t_s, s.state[HEAVE], s.state[PITCH]));
+            out.push((s.t_s, s.state[DEPTH], s.state[PITCH]));
             ControlFlow::Continue(())
         },
     )
@@ -102,7 +102,7 @@ fn adaptive_march_samples_the_grid_and_matches_a_fine_rk4_run() {
         (SPAN_S / dt).round() as u64,
         |s| {
             if k.is_multiple_of(every) {
-                fixed.push((s.state[HEAVE], s.state[PITCH]));
+                fixed.push((s.state[DEPTH], s.state[PITCH]));
             }
             k += 1;
             ControlFlow::Continue(())

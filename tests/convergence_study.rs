@@ -1,4 +1,4 @@
-//! Issue 5: the convergence study's runs and metrics. Identical runs have an RMSE of exactly
+//! The convergence study's runs and metrics. Identical runs have an RMSE of exactly
 //! zero (the study is deterministic and compares on one grid), and with the Gauss quadrature
 //! the study's own heave RMSE falls at rk4's 4th order in Δt.
 
@@ -34,7 +34,7 @@ fn identical_runs_have_zero_rmse() {
 
 #[test]
 fn heave_rmse_against_the_finest_falls_faster_than_second_order_in_waves() {
-    // In calm water rk4 with the Gauss rule is 4th order (tests/issue_5_time_order.rs). In
+    // In calm water rk4 with the Gauss rule is 4th order (tests/time_order_of_accuracy.rs). In
     // these waves the forefoot also immerses in the crests: the keel-entry point leaves the
     // hull through the bow once per encounter. The sectional integrand vanishes linearly at keel
     // entry (b → 0), so the total force is C¹ there with a jump in its second time derivative;

@@ -1,4 +1,4 @@
-//! Issue 3: a calm-water sweep end to end, held to physical facts rather than to numbers the
+//! A calm-water sweep end to end, held to physical facts rather than to numbers the
 //! code produced.
 //!
 //! Numerics: 60 stations and dt = 0.002 s for the 20° hull B. The seed finds RK-family methods
@@ -225,7 +225,7 @@ fn fridsma_j_porpoises_at_v_over_sqrt_l_6_and_the_threshold_is_honoured() {
     assert_eq!(s.lowest_porpoising(), Some(0));
 
     // The same run judged with a threshold above its limit cycle settles.
-    let rest = rest_attitude(&case).unwrap().attitude.heave_m;
+    let rest = rest_attitude(&case).unwrap().attitude.depth_m;
     let lenient = PorpoisingSettings {
         threshold_rad: (2.0 * da).to_radians(),
         ..settings
@@ -242,7 +242,7 @@ fn calm_row_matches_the_run_commands_calm_condition() {
     file.numerics.dt_s = 0.002;
     let case = file.resolve().unwrap();
     let (_, report, _) = calm_condition(&case).unwrap();
-    let rest = rest_attitude(&case).unwrap().attitude.heave_m;
+    let rest = rest_attitude(&case).unwrap().attitude.depth_m;
     let row = calm_row(&case, rest, &PorpoisingSettings::default(), "seed-table-1");
     for (a, b) in [
         (row.trim_deg.unwrap(), report.trim_deg),

@@ -1,4 +1,4 @@
-//! Issue 7, item 4: clear diagnostics for numerics that cannot work, through `planing run`.
+//! Clear diagnostics for numerics that cannot work, through `planing run`.
 //! Warnings go to stderr and to summary.json (`warnings`: kind, message and the numbers);
 //! a hull that leaves the water, and a porpoising calm run where a steady attitude is
 //! required, are errors (exit 1, no output files) that give the time, state or limit cycle.

@@ -1,4 +1,4 @@
-//! Issue 6 regression: the optimised right-hand side must be the same physics as the
+//! The optimised right-hand side must be the same physics as the
 //! straightforward one. The hot path (`PlaningModel::evaluate` → `integrate`) was rewritten for
 //! speed (structure of arrays over stations, wave phase advanced by rotation, dry stations
 //! skipped, work shared between a step's observer evaluation and the next step's first stage,
@@ -52,8 +52,8 @@ fn as_array(f: &ForceIntegrals) -> [f64; N_INTEGRALS] {
         f.c_p,
         f.c_q,
         f.c_r,
-        f.f_h_known_n,
-        f.m_h_known_n_m,
+        f.f_h_no_accel_n,
+        f.m_h_no_accel_n_m,
         f.f_cfd_n,
         f.m_cfd_n_m,
         f.f_b_n,
@@ -80,7 +80,7 @@ const NAMES: [&str; N_INTEGRALS] = [
     "c_p",
     "c_q",
     "c_r",
-    "f_h_known",
+    "f_h_no_accel",
     "m_h_known",
     "f_cfd",
     "m_cfd",
@@ -131,7 +131,7 @@ fn states(z0: f64, theta0: f64, ramp_s: f64) -> Vec<(f64, State)> {
 fn check_integrals(model: &PlaningModel, label: &str) {
     let eq = steady_attitude(model).unwrap();
     let mut zones = [0; 4];
-    for (t, y) in states(eq.attitude.heave_m, eq.attitude.trim_rad, model.ramp_s) {
+    for (t, y) in states(eq.attitude.depth_m, eq.attitude.trim_rad, model.ramp_s) {
         let fast = as_array(&model.evaluate(t, &y).integrals);
         let r = reference::integrals(model, t, &y);
         for (z, n) in zones.iter_mut().zip(r.zones) {
@@ -225,7 +225,7 @@ fn the_stages_accelerations_are_the_full_evaluations_bit_for_bit() {
         for waves in [true, false] {
             let model = preset_b(61, waves, o);
             let eq = steady_attitude(&model).unwrap();
-            for (t, y) in states(eq.attitude.heave_m, eq.attitude.trim_rad, model.ramp_s) {
+            for (t, y) in states(eq.attitude.depth_m, eq.attitude.trim_rad, model.ramp_s) {
                 let e = model.evaluate(t, &y);
                 let [z, th] = model.accelerations(t, &y);
                 assert_eq!(z.to_bits(), e.z_ddot_m_s2.to_bits(), "{o:?} t {t} y {y:?}");
@@ -243,7 +243,7 @@ fn the_stages_accelerations_are_the_full_evaluations_bit_for_bit() {
 fn accelerations_match_the_reference() {
     let model = preset_b(200, true, ModelOptions::default());
     let eq = steady_attitude(&model).unwrap();
-    for (t, y) in states(eq.attitude.heave_m, eq.attitude.trim_rad, model.ramp_s) {
+    for (t, y) in states(eq.attitude.depth_m, eq.attitude.trim_rad, model.ramp_s) {
         let e = model.evaluate(t, &y);
         let [z_dd, t_dd] = reference::accelerations(&model, t, &y);
         assert!(
@@ -270,7 +270,7 @@ fn a_short_preset_b_wave_run_matches_a_reference_march() {
     let mut model = preset_b(200, true, ModelOptions::default());
     let eq = steady_attitude(&model).unwrap();
     let (dt, steps) = (0.002, 400u64);
-    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let y0: State = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
     // The library's march, with the accelerations its observer sees at every step.
     let mut seen = Vec::new();
     let (y_end, _) = march(&mut model, Scheme::Rk4, dt, 0.0, y0, steps, |s| {

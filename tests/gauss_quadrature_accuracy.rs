@@ -1,4 +1,4 @@
-//! Issue 5: the piecewise Gauss–Legendre quadrature (keel entry and chine wetting located per
+//! The piecewise Gauss–Legendre quadrature (keel entry and chine wetting located per
 //! instant) matches a 5000-station uniform-strip reference to 0.01 % of the total force with at
 //! most 40 stations, for deadrise 10°, 20° and 30° (Fridsma models J, B, M), in calm water and
 //! in steep regular waves, at rest in the body frame and moving.
@@ -50,7 +50,7 @@ fn total_force(m: &PlaningModel, t: f64, y: &State) -> f64 {
 
 /// Every x' where the chine wets (h crosses h_c), by a fine scan and bracketed refinement.
 fn chine_crossings(m: &PlaningModel, t: f64, y: &State) -> Vec<f64> {
-    let inst = m.instant(t, y);
+    let inst = m.snapshot(t, y);
     let hc = m.hull.chine_height_m();
     let (a, b) = (m.hull.transom_x_m(), m.hull.bow_x_m());
     let g = |x: f64| inst.immersion_at(x) - hc;
@@ -123,7 +123,7 @@ fn gauss_pieces_match_a_5000_station_reference_to_a_hundredth_of_a_percent() {
         let eq = steady_attitude(&model(&c, Wave::Calm, gauss))
             .unwrap()
             .attitude;
-        let (z, th) = (eq.heave_m, eq.trim_rad);
+        let (z, th) = (eq.depth_m, eq.trim_rad);
         let states: [(Wave, f64, State, &str); 4] = [
             (Wave::Calm, 0.0, [z, th, 0.0, 0.0], "calm running attitude"),
             (
@@ -178,7 +178,7 @@ fn the_unaligned_uniform_reference_is_itself_off_by_more_than_the_bound_at_10_de
         },
     );
     let eq = steady_attitude(&gauss).unwrap().attitude;
-    let y = [eq.heave_m, eq.trim_rad, 0.0, 0.0];
+    let y = [eq.depth_m, eq.trim_rad, 0.0, 0.0];
     let converged = total_force(&gauss, 0.0, &y);
     let rel = |n: usize| {
         let m = model(&c, Wave::Calm, QuadratureChoice::Uniform { sections: n });

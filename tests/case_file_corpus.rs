@@ -1,20 +1,20 @@
-//! Issue 7, item 1: the regression corpus. Every input that once broke case parsing, validation
-//! or a run is kept in `tests/issue_7_corpus/` with its expected verdict on its first line
+//! The regression corpus. Every input that once broke case parsing, validation
+//! or a run is kept in `tests/case_file_corpus/` with its expected verdict on its first line
 //! (`# expect: parse error`, `# expect: invalid <field>`, `# expect: resolved` or
 //! `# expect: run error`) and what it found on the second. Each must meet the case-file
-//! contract (`issue_7_common/contract.rs`) and end exactly as expected; a `run error` case must
+//! contract (`case_file_common/contract.rs`) and end exactly as expected; a `run error` case must
 //! also run to a named error, not a panic. Inputs libFuzzer saves as crashes
 //! (`fuzz/artifacts/case_file/`) are added here the same way.
 
-mod issue_7_common;
+mod case_file_common;
 
-use issue_7_common::contract::{Verdict, check_text};
+use case_file_common::contract::{Verdict, check_text};
 use planing::io::case::CaseFile;
 use planing::run::run_case;
 use std::path::{Path, PathBuf};
 
 fn corpus() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/issue_7_corpus");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/case_file_corpus");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())

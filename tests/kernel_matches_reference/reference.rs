@@ -143,7 +143,7 @@ pub fn integrals(m: &PlaningModel, t: f64, y: &State) -> Reference {
         let rel = z_dot - ww;
         let u = u0 * ct - rel * st;
         let v = u0 * st + rel * ct - td * x;
-        let v_dot_known = -ww_dot * ct + td * u;
+        let v_dot_no_accel = -ww_dot * ct + td * u;
         // ∂V/∂x' = −θ̇ − cosθ ∂w_w/∂x' (MODEL.md), with ∂w_w/∂x' = cosθ ∂w_w/∂x already
         // (main's 07d76ab fix of a missing cosθ).
         let dv_dx = -td - ct * ww_slope;
@@ -152,7 +152,7 @@ pub fn integrals(m: &PlaningModel, t: f64, y: &State) -> Reference {
         } else {
             m_a_dot * v
         };
-        let f_h_known = momentum + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
+        let f_h_no_accel = momentum + m_a * v_dot_no_accel - u * (v * m_a_slope + m_a * dv_dx);
         let v2 = match o.crossflow_sign {
             CrossflowSign::Squared => v * v,
             CrossflowSign::Signed => v * v.abs(),
@@ -177,8 +177,8 @@ pub fn integrals(m: &PlaningModel, t: f64, y: &State) -> Reference {
             wc * u * v * m_a_slope * x,
             wc * u * m_a * ww_slope * x,
             wc * u * m_a * x,
-            wc * f_h_known,
-            wc * f_h_known * x,
+            wc * f_h_no_accel,
+            wc * f_h_no_accel * x,
             wc * f_cfd,
             wc * f_cfd * x,
             wb * f_b,

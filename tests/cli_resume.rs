@@ -1,4 +1,4 @@
-//! Issue 7, item 3: interrupted sweeps. A real `planing calm`, `planing rao`,
+//! Interrupted sweeps. A real `planing calm`, `planing rao`,
 //! `planing converge` and `planing validate` are started as child processes, killed once a
 //! few runs are in their journal (SIGKILL, and separately SIGINT), and resumed with `--resume`. The resumed sweep must run only what is
 //! missing (the journal ends with exactly one record per run) and write a CSV equal byte for

@@ -1,4 +1,4 @@
-//! Issue 6: no heap allocation per step. The right-hand side runs millions of times per sweep;
+//! No heap allocation per step. The right-hand side runs millions of times per sweep;
 //! an allocation in it (a `Vec` of stations, a boxed closure) would cost more than the physics
 //! and serialise threads on the allocator. A counting global allocator holds the code to it:
 //! every allocation made on the test's thread is counted, and the counts over a right-hand-side
@@ -72,7 +72,7 @@ fn preset_b(sections: usize, waves: bool) -> (PlaningModel, State) {
     file.numerics.sections = sections;
     let model = model_of(&file.resolve().unwrap());
     let eq = steady_attitude(&model).unwrap();
-    (model, [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0])
+    (model, [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0])
 }
 
 #[test]

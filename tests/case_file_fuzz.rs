@@ -1,7 +1,7 @@
-//! Issue 7, item 1: case-file fuzzing with proptest, on a fixed seed and a fixed budget.
+//! Case-file fuzzing with proptest, on a fixed seed and a fixed budget.
 //!
 //! Four generators feed the parser and the validator (the contract they must meet is in
-//! `issue_7_common/contract.rs`): arbitrary unicode text, "token soup" built from the schema's
+//! `case_file_common/contract.rs`): arbitrary unicode text, "token soup" built from the schema's
 //! own tables, keys and value forms, the shipped example files with random edits, and
 //! structurally valid case files whose numbers are drawn from everything an f64 can be (NaN,
 //! ±inf, ±0, subnormals, ±huge, ordinary). A single-field generator also checks that a value
@@ -11,11 +11,11 @@
 //! Budget: `PLANING_FUZZ_CASES` cases per generator (default 2000; parsing and validation take
 //! microseconds, so CI spends about a second here) on fixed seeds, shifted by
 //! `PLANING_FUZZ_SEED` (default 0). A longer search on new inputs:
-//! `PLANING_FUZZ_CASES=200000 PLANING_FUZZ_SEED=1000 cargo test --release --test issue_7_case_fuzz -- --nocapture`.
+//! `PLANING_FUZZ_CASES=200000 PLANING_FUZZ_SEED=1000 cargo test --release --test case_file_fuzz -- --nocapture`.
 
-mod issue_7_common;
+mod case_file_common;
 
-use issue_7_common::contract::{Verdict, check_file, check_text};
+use case_file_common::contract::{Verdict, check_file, check_text};
 use planing::io::case::{CaseError, CaseFile, MAX_STEPS};
 use planing::io::presets;
 use planing::model::AddedMassCoefficient;

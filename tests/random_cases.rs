@@ -1,4 +1,4 @@
-//! Issue 7, item 2: randomised physical cases. Hulls, loads, speeds and waves are drawn over
+//! Randomised physical cases. Hulls, loads, speeds and waves are drawn over
 //! the ranges users meet (deadrise 5°–35°, L/B 3–7, C_Δ 0.3–0.9, V/√L 2–8, H/B 0–0.4,
 //! λ/L 1–8, hull lengths 0.5–30 m, any of the five integrators), written as case files, and run
 //! end to end. Every run must either complete with finite outputs inside physical bounds (trim
@@ -10,7 +10,7 @@
 //! 60 steps per encounter period, at most 12 response periods with the default steady-state
 //! stop) because the test asks whether a run
 //! ends well, not how accurate it is; the outcome classes are printed as a tally:
-//! `cargo test --release --test issue_7_random_cases -- --nocapture`
+//! `cargo test --release --test random_cases -- --nocapture`
 //! (`PLANING_RANDOM_CASES=N` for more cases than CI's 96, `PLANING_RANDOM_SEED` for others).
 
 use planing::diagnostics::{Warning, check_case};
@@ -65,7 +65,7 @@ fn draw() -> impl Strategy<Value = Draw> {
             1 => Just(Some((0.0, 3.0))),
             6 => (0.0..0.4f64, 1.0..8.0f64).prop_map(Some),
         ],
-        prop::sample::select(Scheme::ALL.to_vec()),
+        prop::sample::select(Scheme::SEED.to_vec()),
     )
         .prop_map(
             |((l, lb, beta, cd), (lcg, vcg, k, v), wave, integrator)| Draw {
@@ -148,7 +148,7 @@ fn error_class(e: &RunError) -> String {
         RunError::Equilibrium(EquilibriumError::NoTrimBalance { .. }) => {
             "error: no trim balance".into()
         }
-        RunError::Equilibrium(EquilibriumError::NoHeaveBalance { .. }) => {
+        RunError::Equilibrium(EquilibriumError::NoDepthBalance { .. }) => {
             "error: no heave balance".into()
         }
         RunError::Rest(_) => "error: no rest attitude".into(),
@@ -170,7 +170,7 @@ fn check_completed(r: &RunResult) -> Result<String, String> {
     let in_trim = |t: f64| (TRIM_BOUNDS_DEG.0..=TRIM_BOUNDS_DEG.1).contains(&t);
     for (v, what) in [
         (e.trim_deg, "trim"),
-        (e.heave_m, "heave"),
+        (e.depth_m, "depth of G"),
         (e.cg_rise_m, "CG rise"),
         (e.resistance_over_weight, "R/W"),
         (e.wetted_keel_m, "wetted keel"),

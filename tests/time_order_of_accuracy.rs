@@ -1,9 +1,9 @@
-//! Issue 5: with the Gauss quadrature the forces are smooth in the state, so rk4's heave history
+//! With the Gauss quadrature the forces are smooth in the state, so rk4's heave history
 //! converges at its 4th order in Δt on a preset-B transient; with uniform strips the force
 //! jumps whenever a station's chine wets (MODEL.md, "Uniform strips and their artefact") and
 //! the observed order drops: it is reported (printed), and checked to be below the Gauss one.
 
-use planing::dynamics::{HEAVE, PlaningModel, State};
+use planing::dynamics::{DEPTH, PlaningModel, State};
 use planing::equilibrium::steady_attitude;
 use planing::integrate::Scheme;
 use planing::io::presets;
@@ -28,7 +28,7 @@ fn heave_history(m: &PlaningModel, y0: State, dt: f64) -> Vec<f64> {
     let mut k = 0u64;
     march(&mut m, Scheme::Rk4, dt, 0.0, y0, steps, |s| {
         if k.is_multiple_of(every) {
-            out.push(s.state[HEAVE]);
+            out.push(s.state[DEPTH]);
         }
         k += 1;
         ControlFlow::Continue(())
@@ -53,7 +53,7 @@ fn observed_orders(choice: QuadratureChoice) -> Vec<f64> {
     let eq = steady_attitude(&m).unwrap().attitude;
     // Disturbed from the running attitude: 5 mm down, 0.5° bow up.
     let y0 = [
-        eq.heave_m + 0.005,
+        eq.depth_m + 0.005,
         eq.trim_rad + 0.5f64.to_radians(),
         0.0,
         0.0,

@@ -1,5 +1,5 @@
 //! The contract every case-file input must meet (issue 7, item 1), shared by the proptest
-//! generators (tests/issue_7_case_fuzz.rs), the regression corpus (tests/issue_7_corpus.rs) and
+//! generators (tests/case_file_fuzz.rs), the regression corpus (tests/case_file_corpus.rs) and
 //! the libFuzzer target (fuzz/fuzz_targets/case_file.rs):
 //!
 //! - parsing and validation never panic, whatever the bytes;
