@@ -124,7 +124,7 @@ fn a_flying_hull_stops_with_the_time_and_state_and_writes_nothing() {
     let stderr = String::from_utf8_lossy(&a.get_output().stderr).to_string();
     for part in [
         "hull left the water at t = ",
-        "heave ",
+        "depth of G ",
         "pitch ",
         "pitch rate ",
     ] {
