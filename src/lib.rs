@@ -26,13 +26,13 @@
 //! | [`dynamics`] | friction, the 2×2 added-mass matrix, the equations of motion |
 //! | [`integrate`] | PCE, PCA, RK4, RKM, RKF fixed-step; adaptive Dormand–Prince; reference problems |
 //! | [`roots`] | bracketed scalar root finding |
-//! | [`simulate`] | time marching with divergence checks |
+//! | [`simulate`] | time marching with divergence checks (a hull out of the water flies on) |
 //! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
-//! | [`run`] | one case end to end: rest, running attitude, wave run, steady response |
+//! | [`run`] | one case end to end: rest, running attitude, wave run, steady response, flights |
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
-//! | [`sweep`] | parallel runs with progress, a resumable journal and clean interruption |
+//! | [`sweep`] | parallel runs with progress, a resumable journal, clean interruption, point status |
 //! | [`diagnostics`] | warnings for numerics or regimes that cannot work; steadiness required |
 //! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`rao`] | regular-wave sweeps over λ/L and H/B |
