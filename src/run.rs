@@ -207,6 +207,7 @@ pub fn steady_criterion(case: &Case) -> Option<SteadyCriterion> {
     (case.numerics.steady_cycles > 0).then(|| SteadyCriterion {
         consecutive_cycles: case.numerics.steady_cycles,
         rel_tol: case.numerics.steady_tolerance,
+        max_period_cycles: case.numerics.steady_max_period,
         ..SteadyCriterion::default()
     })
 }

@@ -64,4 +64,7 @@ pub use series::Series;
 pub use statistics::{ExtremaStatistics, Summary};
 #[cfg(test)]
 pub(crate) use steady::decaying_sine_steady_start;
-pub use steady::{SteadyCriterion, SteadyDetector, SteadyWindow, find_steady_window};
+pub use steady::{
+    MAX_PERIOD_CYCLES, SUBHARMONIC_FACTOR, SteadyCriterion, SteadyDetector, SteadyWindow,
+    find_steady_window,
+};

@@ -149,6 +149,11 @@ fn is_default_rtol(v: &f64) -> bool {
 fn is_default_atol(v: &f64) -> bool {
     *v == DEFAULT_ATOL
 }
+/// Longest period (encounter cycles) of a steady n-periodic wave response, by default.
+pub const DEFAULT_STEADY_MAX_PERIOD: usize = 4;
+fn is_default_max_period(v: &usize) -> bool {
+    *v == DEFAULT_STEADY_MAX_PERIOD
+}
 
 /// `[numerics]`, every key optional.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -174,6 +179,10 @@ pub struct NumericsSpec {
     pub steady_cycles: usize,
     /// Relative tolerance of the steady-state test (default 0.005 = 0.5 %).
     pub steady_tolerance: f64,
+    /// Longest period n (encounter cycles, 1 to 8) recognised as a steady n-periodic response
+    /// (period doubling; `analysis::steady`); default 4, 1 = period-1 states only.
+    #[serde(skip_serializing_if = "is_default_max_period")]
+    pub steady_max_period: usize,
     /// `"uniform"` (default, the seed's strips) or `"gauss"`.
     #[serde(skip_serializing_if = "is_uniform")]
     pub quadrature: QuadratureKind,
@@ -199,6 +208,7 @@ impl Default for NumericsSpec {
             ramp_periods: 3.0,
             steady_cycles: 5,
             steady_tolerance: 0.005,
+            steady_max_period: DEFAULT_STEADY_MAX_PERIOD,
             quadrature: QuadratureKind::Uniform,
             nodes_per_piece: DEFAULT_NODES_PER_PIECE,
             rtol: DEFAULT_RTOL,
@@ -242,6 +252,8 @@ pub struct Numerics {
     /// Steady-state stop: K cycles (0 = off) and relative tolerance.
     pub steady_cycles: usize,
     pub steady_tolerance: f64,
+    /// Longest period (encounter cycles) of a steady n-periodic response.
+    pub steady_max_period: usize,
     /// The quadrature along the keel with its resolution.
     pub quadrature: QuadratureChoice,
     /// Settings of the adaptive integrator (used when `integrator` is `dopri`).
@@ -579,6 +591,16 @@ impl CaseFile {
             ));
         }
         positive("numerics.steady_tolerance", n.steady_tolerance)?;
+        if !(1..=crate::analysis::MAX_PERIOD_CYCLES).contains(&n.steady_max_period) {
+            return Err(CaseError::invalid(
+                "numerics.steady_max_period",
+                n.steady_max_period,
+                format!(
+                    "1 to {} encounter cycles",
+                    crate::analysis::MAX_PERIOD_CYCLES
+                ),
+            ));
+        }
         let run_periods = if n.steady_cycles > 0 {
             MAX_STEADY_PERIODS
         } else {
@@ -658,6 +680,7 @@ impl CaseFile {
             ramp_s,
             steady_cycles: n.steady_cycles,
             steady_tolerance: n.steady_tolerance,
+            steady_max_period: n.steady_max_period,
             quadrature,
             adaptive,
         })

@@ -45,6 +45,7 @@ pub const KNOWN_FIELDS: &[&str] = &[
     "numerics.output_interval_s",
     "numerics.ramp_periods",
     "numerics.steady_tolerance",
+    "numerics.steady_max_period",
     "numerics.nodes_per_piece",
     "numerics.rtol",
     "numerics.atol",
@@ -197,6 +198,10 @@ pub fn check_case(c: &Case) -> Result<(), String> {
     );
     need(n.output_every_steps >= 1, "output every ≥ 1 step");
     need(positive(n.steady_tolerance), "steady tolerance > 0");
+    need(
+        (1..=planing::analysis::MAX_PERIOD_CYCLES).contains(&n.steady_max_period),
+        "steady max period 1 to 8",
+    );
     need(
         n.ramp_s.is_finite() && n.ramp_s >= 0.0,
         "finite ramp duration",
