@@ -19,8 +19,17 @@ fn a_hull_dropped_from_above_the_water_falls_at_g_and_lands_with_a_finite_impact
     // Preset B's hull in calm water at its speed, held at its calm trim with the aftmost
     // station's keel point h0 above the surface, at rest vertically. Free fall:
     // z_k(t) = −h0 + g t²/2, so the first station wets at t_f = √(2 h0 / g).
-    let case = preset("fridsma-b").unwrap().resolve().unwrap();
-    let mut model = model_of(&case);
+    // With Zarnick's exit rule on too: ṁ_a V is dropped per section where ḣ < 0, so at zero
+    // wetted length both readings must give the same free fall and a finite landing.
+    for exit_rule in [false, true] {
+        let mut f = preset("fridsma-b").unwrap();
+        f.model.exit_rule = exit_rule;
+        drop_and_land(&f.resolve().unwrap());
+    }
+}
+
+fn drop_and_land(case: &planing::io::case::Case) {
+    let mut model = model_of(case);
     let g = case.water.gravity_m_s2;
     let theta = 4f64.to_radians();
     let x_s = match &model.quadrature {

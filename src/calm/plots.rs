@@ -72,8 +72,8 @@ const QUANTITIES: [Quantity; 3] = [
     },
 ];
 
-/// One quantity's chart: model line, the model's porpoising speeds marked, Savitsky dashed,
-/// measured markers.
+/// One quantity's chart: model line, the model's porpoising speeds and failed speeds marked,
+/// Savitsky dashed, measured markers.
 fn chart(
     q: &Quantity,
     case: &Case,
@@ -106,6 +106,15 @@ fn chart(
     .dashed("Savitsky (1964)", pts(q.savitsky));
     if !porpoising.is_empty() {
         c = c.markers("model: calm run porpoises", porpoising);
+    }
+    // A speed with no model result is marked on the axis (at 0) rather than silently dropped.
+    let failed: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| r.status == crate::sweep::status::PointStatus::Failed)
+        .map(|r| (r.v_over_sqrt_l, 0.0))
+        .collect();
+    if !failed.is_empty() {
+        c = c.markers("model: failed (at 0)", failed);
     }
     if let Some(p) = measured.first() {
         c = c.markers(

@@ -380,6 +380,15 @@ pub fn calm_panel(c: &CalmResult, v: &Validation) -> Panel {
             let mut chart = Chart::new(name, "V/√L", name)
                 .line_markers("present", pts(present))
                 .dashed("Savitsky (1964)", pts(sav));
+            let failed: Vec<(f64, f64)> = c
+                .rows
+                .iter()
+                .filter(|r| r.status == crate::sweep::status::PointStatus::Failed)
+                .map(|r| (r.v_over_sqrt_l, 0.0))
+                .collect();
+            if !failed.is_empty() {
+                chart = chart.markers("present: failed (at 0)", failed);
+            }
             if !fridsma.is_empty() {
                 chart = chart.markers(
                     "Fridsma (1969)",
