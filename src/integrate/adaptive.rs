@@ -1,6 +1,7 @@
 //! Adaptive step-size integration: the Dormand–Prince 5(4) embedded pair with error control.
 
-use super::{OdeSystem, combine};
+use super::OdeSystem;
+use super::tableau::{DORMAND_PRINCE, DORMAND_PRINCE_ERROR, combine_row};
 
 /// Safety factor on the step-size proposal, so the next step is accepted with high
 /// probability (Hairer, Nørsett & Wanner 1993, §II.4, eq. 4.13: "fac").
@@ -143,71 +144,10 @@ pub(crate) fn dormand_prince_attempt<const N: usize, S: OdeSystem<N>>(
     k1: &[f64; N],
     h: f64,
 ) -> ([f64; N], [f64; N], [f64; N]) {
-    let k2 = sys.rhs(t + h / 5.0, &combine(y, h, &[(1.0 / 5.0, k1)]));
-    let k3 = sys.rhs(
-        t + 3.0 * h / 10.0,
-        &combine(y, h, &[(3.0 / 40.0, k1), (9.0 / 40.0, &k2)]),
-    );
-    let k4 = sys.rhs(
-        t + 4.0 * h / 5.0,
-        &combine(
-            y,
-            h,
-            &[(44.0 / 45.0, k1), (-56.0 / 15.0, &k2), (32.0 / 9.0, &k3)],
-        ),
-    );
-    let k5 = sys.rhs(
-        t + 8.0 * h / 9.0,
-        &combine(
-            y,
-            h,
-            &[
-                (19372.0 / 6561.0, k1),
-                (-25360.0 / 2187.0, &k2),
-                (64448.0 / 6561.0, &k3),
-                (-212.0 / 729.0, &k4),
-            ],
-        ),
-    );
-    let k6 = sys.rhs(
-        t + h,
-        &combine(
-            y,
-            h,
-            &[
-                (9017.0 / 3168.0, k1),
-                (-355.0 / 33.0, &k2),
-                (46732.0 / 5247.0, &k3),
-                (49.0 / 176.0, &k4),
-                (-5103.0 / 18656.0, &k5),
-            ],
-        ),
-    );
-    let y5 = combine(
-        y,
-        h,
-        &[
-            (35.0 / 384.0, k1),
-            (500.0 / 1113.0, &k3),
-            (125.0 / 192.0, &k4),
-            (-2187.0 / 6784.0, &k5),
-            (11.0 / 84.0, &k6),
-        ],
-    );
-    let k7 = sys.rhs(t + h, &y5);
-    // e = b₅ − b₄ with b₄ = (5179/57600, 0, 7571/16695, 393/640, −92097/339200, 187/2100, 1/40).
-    let error = combine(
-        &[0.0; N],
-        h,
-        &[
-            (71.0 / 57600.0, k1),
-            (-71.0 / 16695.0, &k3),
-            (71.0 / 1920.0, &k4),
-            (-17253.0 / 339200.0, &k5),
-            (22.0 / 525.0, &k6),
-            (-1.0 / 40.0, &k7),
-        ],
-    );
+    let k = DORMAND_PRINCE.stages(sys, t, y, h, k1);
+    let y5 = DORMAND_PRINCE.solution(y, h, &k);
+    let error = combine_row(&[0.0; N], h, DORMAND_PRINCE_ERROR, &k);
+    let k7 = k[6];
     (y5, error, k7)
 }
 

@@ -15,6 +15,10 @@
 //! | `rkm` | `rkm.rs` | Runge–Kutta–Merson, 4th-order solution propagated | 4 | 5 |
 //! | `rkf` | `rkf.rs` | Runge–Kutta–Fehlberg 4(5), 4th-order solution propagated | 4 | 6 |
 //!
+//! The explicit Runge–Kutta schemes (PCE, RK4, RKM, RKF and Dormand–Prince) are Butcher
+//! tableaus in `tableau.rs` evaluated by one stage driver there; their files hold the
+//! [`StepRule`] and what is particular to each (the propagated solution, the error estimate).
+//!
 //! An adaptive Dormand–Prince 5(4) integrator with error control ([`AdaptiveStepper`],
 //! `adaptive.rs`) is the "natural step beyond the seed" MODEL.md names; as [`Scheme::Dopri`]
 //! (`dopri`) a time march runs it with error control (`simulate::march_with`), and a
@@ -32,6 +36,7 @@ mod rk4;
 mod rkf;
 mod rkm;
 mod scheme;
+mod tableau;
 
 #[cfg(test)]
 mod tests;

@@ -1,6 +1,7 @@
 //! PCE: Euler predictor with trapezoidal corrector (Heun's method), 2nd order.
 
-use super::{OdeSystem, StepOutcome, StepRule, combine};
+use super::tableau::HEUN;
+use super::{OdeSystem, StepOutcome, StepRule};
 
 /// Heun's method (MODEL.md "Integrators", PCE): one explicit Euler predictor and one
 /// trapezoidal-rule corrector using the predicted slope,
@@ -9,7 +10,8 @@ use super::{OdeSystem, StepOutcome, StepRule, combine};
 /// k₁ = f(tₙ, yₙ),   y* = yₙ + h k₁,   k₂ = f(tₙ + h, y*),   yₙ₊₁ = yₙ + h/2 (k₁ + k₂)
 /// ```
 ///
-/// Local error O(h³), global error O(h²); 2 right-hand-side evaluations per step.
+/// Local error O(h³), global error O(h²); 2 right-hand-side evaluations per step. The
+/// tableau is [`HEUN`](super::tableau::HEUN).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Pce;
 
@@ -22,9 +24,8 @@ impl<const N: usize> StepRule<N> for Pce {
         dt: f64,
     ) -> StepOutcome {
         let k1 = sys.rhs(t, y);
-        let predicted = combine(y, dt, &[(1.0, &k1)]);
-        let k2 = sys.rhs(t + dt, &predicted);
-        *y = combine(y, dt, &[(0.5, &k1), (0.5, &k2)]);
+        let k = HEUN.stages(sys, t, y, dt, &k1);
+        *y = HEUN.solution(y, dt, &k);
         StepOutcome {
             rhs_evaluations: 2,
             local_error_estimate: None,

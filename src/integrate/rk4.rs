@@ -1,6 +1,7 @@
 //! RK4: the classical four-stage, 4th-order Runge–Kutta method.
 
-use super::{OdeSystem, StepOutcome, StepRule, combine};
+use super::tableau::RK4;
+use super::{OdeSystem, StepOutcome, StepRule};
 
 /// Classical Runge–Kutta (Kutta 1901; e.g. Hairer, Nørsett & Wanner 1993, Table II.1.1):
 ///
@@ -12,7 +13,8 @@ use super::{OdeSystem, StepOutcome, StepRule, combine};
 /// yₙ₊₁ = yₙ + h/6 (k₁ + 2k₂ + 2k₃ + k₄)
 /// ```
 ///
-/// Global error O(h⁴); 4 right-hand-side evaluations per step.
+/// Global error O(h⁴); 4 right-hand-side evaluations per step. The tableau is
+/// [`RK4`](super::tableau::RK4).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rk4;
 
@@ -26,20 +28,8 @@ impl Rk4 {
         dt: f64,
         k1: &[f64; N],
     ) {
-        let half = 0.5 * dt;
-        let k2 = sys.rhs(t + half, &combine(y, dt, &[(0.5, k1)]));
-        let k3 = sys.rhs(t + half, &combine(y, dt, &[(0.5, &k2)]));
-        let k4 = sys.rhs(t + dt, &combine(y, dt, &[(1.0, &k3)]));
-        *y = combine(
-            y,
-            dt,
-            &[
-                (1.0 / 6.0, k1),
-                (2.0 / 6.0, &k2),
-                (2.0 / 6.0, &k3),
-                (1.0 / 6.0, &k4),
-            ],
-        );
+        let k = RK4.stages(sys, t, y, dt, k1);
+        *y = RK4.solution(y, dt, &k);
     }
 }
 

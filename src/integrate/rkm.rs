@@ -1,6 +1,7 @@
 //! RKM: Runge–Kutta–Merson, five stages, 4th-order solution propagated.
 
-use super::{OdeSystem, StepOutcome, StepRule, combine, max_abs_diff};
+use super::tableau::{MERSON, MERSON_THIRD_ORDER, combine_row};
+use super::{OdeSystem, StepOutcome, StepRule, max_abs_diff};
 
 /// Runge–Kutta–Merson (Merson 1957; Hairer, Nørsett & Wanner 1993, §II.4, Table 4.1):
 ///
@@ -19,6 +20,7 @@ use super::{OdeSystem, StepOutcome, StepRule, combine, max_abs_diff};
 /// problems (both are h⁵λ⁵/720 for y' = λy) and is only a rough guide otherwise. Global error
 /// O(h⁴); 5 right-hand-side evaluations per step. The stability polynomial is
 /// `1 + z + z²/2 + z³/6 + z⁴/24 + z⁵/144`, so it is 4th order (not 5th) on linear problems too.
+/// The tableau is [`MERSON`](super::tableau::MERSON).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rkm;
 
@@ -30,24 +32,10 @@ impl<const N: usize> StepRule<N> for Rkm {
         y: &mut [f64; N],
         dt: f64,
     ) -> StepOutcome {
-        let third = dt / 3.0;
         let k1 = sys.rhs(t, y);
-        let k2 = sys.rhs(t + third, &combine(y, dt, &[(1.0 / 3.0, &k1)]));
-        let k3 = sys.rhs(
-            t + third,
-            &combine(y, dt, &[(1.0 / 6.0, &k1), (1.0 / 6.0, &k2)]),
-        );
-        let k4 = sys.rhs(
-            t + 0.5 * dt,
-            &combine(y, dt, &[(1.0 / 8.0, &k1), (3.0 / 8.0, &k3)]),
-        );
-        let third_order = combine(y, dt, &[(0.5, &k1), (-1.5, &k3), (2.0, &k4)]);
-        let k5 = sys.rhs(t + dt, &third_order);
-        *y = combine(
-            y,
-            dt,
-            &[(1.0 / 6.0, &k1), (4.0 / 6.0, &k4), (1.0 / 6.0, &k5)],
-        );
+        let k = MERSON.stages(sys, t, y, dt, &k1);
+        let third_order = combine_row(y, dt, MERSON_THIRD_ORDER, &k);
+        *y = MERSON.solution(y, dt, &k);
         StepOutcome {
             rhs_evaluations: 5,
             local_error_estimate: Some(max_abs_diff(y, &third_order) / 5.0),
