@@ -11,8 +11,24 @@
 //! - RAOs below 10: heave RAO tends to 1 in long waves and the resonance peaks of planing hulls
 //!   are 1.5–3 (Fridsma 1969); 10 only arises from a run that has left its linear response.
 
+//!
+//! The crate has three trim limits, each with its own meaning:
+//! - [`TRIM_ENVELOPE_DEG`] (−5° … 20°): the results a run may report (above);
+//! - [`crate::equilibrium::TRIM_SEARCH_DEG`] (−10° … 30°): where the steady-attitude root is
+//!   searched, wider than the envelope so that an attitude outside it is found and reported as
+//!   such rather than missed;
+//! - [`crate::simulate::MAX_TRIM_RAD`] (±45°): a march beyond it has diverged numerically; it
+//!   stops every march, including the calm stability march, which the envelope does not check.
+
 use crate::dynamics::{PITCH, State};
 use serde::Serialize;
+
+/// Trim range of a run's reportable results (deg, bow up); see the module docs.
+pub const TRIM_ENVELOPE_DEG: (f64, f64) = (-5.0, 20.0);
+/// Largest |vertical acceleration| at G or the bow gauge (g); see the module docs.
+pub const MAX_ACCEL_G: f64 = 50.0;
+/// Largest heave or pitch RAO; see the module docs.
+pub const MAX_RAO: f64 = 10.0;
 
 /// The bounds (issue 7's physical bounds).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -28,9 +44,9 @@ pub struct Envelope {
 impl Default for Envelope {
     fn default() -> Self {
         Self {
-            trim_deg: (-5.0, 20.0),
-            max_accel_g: 50.0,
-            max_rao: 10.0,
+            trim_deg: TRIM_ENVELOPE_DEG,
+            max_accel_g: MAX_ACCEL_G,
+            max_rao: MAX_RAO,
         }
     }
 }

@@ -16,7 +16,7 @@ use crate::analysis::{AnalysisError, SteadyCriterion};
 use crate::dynamics::{DEPTH, DEPTH_RATE, Evaluation, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::{
-    EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
+    Attitude, EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
     running_attitude, steady_attitude,
 };
 use crate::io::case::Case;
@@ -78,6 +78,8 @@ pub struct EquilibriumReport {
     /// When the calm run left the first root of the moment balance for another, that root's
     /// trim (deg); the reported attitude is the one it settled on.
     pub first_root_trim_deg: Option<f64>,
+    /// That first root's wetted keel length (m).
+    pub first_root_wetted_keel_m: Option<f64>,
 }
 
 /// One row of history.csv.
@@ -143,21 +145,38 @@ pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
     steady_attitude(&rest)
 }
 
-/// The steady calm attitude of a case, its report against the hull at rest, and its stability.
+/// The steady calm attitude of a case, its report against the hull at rest, and its stability
+/// (the calm march with the default [`PorpoisingSettings`]).
 pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
-    let model = model_of(case);
     let rest = rest_attitude(case).map_err(RunError::Rest)?;
+    Ok(calm_condition_from_rest(
+        case,
+        &rest.attitude,
+        &PorpoisingSettings::default(),
+    )?)
+}
+
+/// The calm running condition of `case` against the hull's attitude floating at rest `rest`,
+/// its stability judged by a calm march with `settings`: the one place the report's numbers are
+/// formed, for `run` and for the calm sweep (`calm::calm_row`) alike.
+pub fn calm_condition_from_rest(
+    case: &Case,
+    rest: &Attitude,
+    settings: &PorpoisingSettings,
+) -> Result<CalmCondition, EquilibriumError> {
+    let model = model_of(case);
+    // The equilibrium the calm run settles on (equilibrium::running_attitude).
     let ra = running_attitude(
         &model,
         case.numerics.integrator,
         case.numerics.dt_s,
-        &PorpoisingSettings::default(),
+        settings,
     )?;
     let (eq, stab) = (ra.steady, ra.porpoising);
     let weight = model.weight_n();
     let e = &eq.evaluation;
     let (st, ct) = eq.attitude.trim_rad.sin_cos();
-    let rise = rest.attitude.depth_m - eq.attitude.depth_m;
+    let rise = rest.depth_m - eq.attitude.depth_m;
     let report = EquilibriumReport {
         trim_deg: eq.attitude.trim_rad.to_degrees(),
         depth_m: eq.attitude.depth_m,
@@ -165,12 +184,13 @@ pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
         cg_rise_over_beam: rise / case.hull.beam_m,
         resistance_n: e.resistance_n,
         resistance_over_weight: e.resistance_n / weight,
+        // MODEL.md "Totals": R_T = (F_h + F_cfd) sinθ + D cosθ.
         pressure_resistance_over_weight: (e.f_h_n + e.integrals.f_cfd_n) * st / weight,
         friction_resistance_over_weight: e.friction_n * ct / weight,
         wetted_keel_m: e.integrals.wetted_keel_m,
         wetted_keel_over_beam: e.integrals.wetted_keel_m / case.hull.beam_m,
-        rest_depth_m: rest.attitude.depth_m,
-        rest_trim_deg: rest.attitude.trim_rad.to_degrees(),
+        rest_depth_m: rest.depth_m,
+        rest_trim_deg: rest.trim_rad.to_degrees(),
         stable: stab.verdict == Verdict::Settles,
         verdict: stab.verdict,
         pitch_double_amplitude_deg: stab.pitch_double_amplitude_rad.to_degrees(),
@@ -179,6 +199,7 @@ pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
         settled_trim_deg: stab.mean_pitch_rad.to_degrees(),
         settled_depth_m: stab.mean_depth_m,
         first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),
+        first_root_wetted_keel_m: ra.moved_from.map(|(_, wk)| wk),
     };
     Ok((eq, report, stab))
 }
@@ -259,8 +280,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
     let (y_end, stats) = march_with(&mut model, &n.stepping(), 0.0, y0, steps, |s| {
         let e: &Evaluation = s.evaluation;
         let y = s.state;
-        let cg_up = -e.z_ddot_m_s2 / g;
-        let bow_up = -PlaningModel::station_acceleration_m_s2(bow_x, y[PITCH], e) / g;
+        let (cg_up, bow_up) = PlaningModel::upward_accelerations_g(bow_x, g, y[PITCH], e);
         let zeta = wave
             .at(
                 case.speed_m_s * s.t_s,

@@ -21,7 +21,8 @@ use crate::integrate::{
 use std::ops::ControlFlow;
 
 /// Trim beyond which a run is taken to have diverged (rad): far outside any planing attitude
-/// and past where small-angle strip theory means anything.
+/// and past where small-angle strip theory means anything (the crate's trim limits are listed
+/// in [`crate::envelope`]).
 pub const MAX_TRIM_RAD: f64 = 45.0 * std::f64::consts::PI / 180.0;
 
 /// Why a march stopped early.

@@ -12,7 +12,7 @@ use assert_cmd::Command;
 use planing::calm::porpoising::{PorpoisingSettings, Verdict};
 use planing::calm::{calm_row, case_at_speed, sweep};
 use planing::io::presets;
-use planing::run::{calm_condition, rest_attitude};
+use planing::run::rest_attitude;
 use planing::units::speed_from_v_over_sqrt_l;
 use std::collections::HashMap;
 use std::path::Path;
@@ -27,10 +27,6 @@ use std::path::Path;
 const SAVITSKY_TRIM_BAND_DEG: f64 = 1.0;
 const SAVITSKY_RESISTANCE_BAND: f64 = 0.30;
 const SAVITSKY_RISE_BAND_OVER_BEAM: f64 = 0.06;
-
-/// The calm command's row and `run`'s calm condition use the same root solver on the same
-/// model: they agree to round-off.
-const SAME_SOLVER_TOL: f64 = 1e-12;
 
 /// serde_json's default float parser is within an ulp or two of the value written.
 const JSON_ROUND_TRIP_TOL: f64 = 1e-15;
@@ -225,41 +221,11 @@ fn fridsma_j_porpoises_at_v_over_sqrt_l_6_and_the_threshold_is_honoured() {
     assert_eq!(s.lowest_porpoising(), Some(0));
 
     // The same run judged with a threshold above its limit cycle settles.
-    let rest = rest_attitude(&case).unwrap().attitude.depth_m;
+    let rest = rest_attitude(&case).unwrap().attitude;
     let lenient = PorpoisingSettings {
         threshold_rad: (2.0 * da).to_radians(),
         ..settings
     };
-    let r2 = calm_row(&case_at_speed(&case, u), rest, &lenient, "seed-table-1");
+    let r2 = calm_row(&case_at_speed(&case, u), &rest, &lenient, "seed-table-1");
     assert_eq!(r2.porpoising, Some(false), "{r2:?}");
-}
-
-#[test]
-fn calm_row_matches_the_run_commands_calm_condition() {
-    // Both solve the same steady attitude of the same model from the same rest datum.
-    let mut file = presets::preset("fridsma-b").unwrap();
-    file.numerics.sections = 60;
-    file.numerics.dt_s = 0.002;
-    let case = file.resolve().unwrap();
-    let (_, report, _) = calm_condition(&case).unwrap();
-    let rest = rest_attitude(&case).unwrap().attitude.depth_m;
-    let row = calm_row(&case, rest, &PorpoisingSettings::default(), "seed-table-1");
-    for (a, b) in [
-        (row.trim_deg.unwrap(), report.trim_deg),
-        (row.cg_rise_m.unwrap(), report.cg_rise_m),
-        (
-            row.resistance_over_weight.unwrap(),
-            report.resistance_over_weight,
-        ),
-        (
-            row.pressure_resistance_over_weight.unwrap(),
-            report.pressure_resistance_over_weight,
-        ),
-        (
-            row.friction_resistance_over_weight.unwrap(),
-            report.friction_resistance_over_weight,
-        ),
-    ] {
-        assert!((a - b).abs() < SAME_SOLVER_TOL, "{a} vs {b}");
-    }
 }

@@ -24,9 +24,9 @@ pub mod summary;
 pub use crate::equilibrium::porpoising::{
     self, PorpoisingReport, PorpoisingSettings, PorpoisingSettingsError, Verdict,
 };
-use crate::equilibrium::{Attitude, EquilibriumError, running_attitude};
+use crate::equilibrium::{Attitude, EquilibriumError};
 use crate::io::case::Case;
-use crate::run::{model_of, rest_attitude};
+use crate::run::{calm_condition_from_rest, rest_attitude};
 use crate::savitsky::{SavitskyInput, SavitskyResult, savitsky};
 use crate::sweep::{self, Outcome, SweepError};
 use crate::waves::Wave;
@@ -159,18 +159,6 @@ impl CalmRow {
     }
 }
 
-/// The model's part of a row.
-struct ModelAtSpeed {
-    trim_rad: f64,
-    cg_rise_m: f64,
-    resistance: (f64, f64, f64),
-    wetted_keel_m: f64,
-    /// Trim (rad) and wetted keel (m) of the solver's first root, when the calm run left it
-    /// for the reported one.
-    first_root: Option<(f64, f64)>,
-    stability: PorpoisingReport,
-}
-
 /// The case at one speed in calm water.
 pub fn case_at_speed(case: &Case, speed_m_s: f64) -> Case {
     let mut c = case.clone();
@@ -197,85 +185,49 @@ pub fn savitsky_input(case: &Case) -> SavitskyInput {
     }
 }
 
-/// The model's steady attitude at `case`'s speed, its CG rise above the rest depth
-/// `rest_depth_m`, resistance parts and calm-march verdict.
-fn model_at_speed(
-    case: &Case,
-    rest_depth_m: f64,
-    settings: &PorpoisingSettings,
-) -> Result<ModelAtSpeed, EquilibriumError> {
-    let model = model_of(case);
-    // Report the equilibrium the calm run settles on (equilibrium::running_attitude).
-    let ra = running_attitude(
-        &model,
-        case.numerics.integrator,
-        case.numerics.dt_s,
-        settings,
-    )?;
-    let (eq, stability) = (ra.steady, ra.porpoising);
-    let w = model.weight_n();
-    let e = &eq.evaluation;
-    let (st, ct) = eq.attitude.trim_rad.sin_cos();
-    Ok(ModelAtSpeed {
-        trim_rad: eq.attitude.trim_rad,
-        cg_rise_m: rest_depth_m - eq.attitude.depth_m,
-        // MODEL.md "Totals": R_T = (F_h + F_cfd) sinθ + D cosθ.
-        resistance: (
-            e.resistance_n / w,
-            (e.f_h_n + e.integrals.f_cfd_n) * st / w,
-            e.friction_n * ct / w,
-        ),
-        wetted_keel_m: e.integrals.wetted_keel_m,
-        first_root: ra.moved_from,
-        stability,
-    })
-}
-
-/// One row: the model and Savitsky at `case`'s speed (calm water). `rest_depth_m` is the depth
-/// of G with the hull floating at rest ([`rest_attitude`]); `particulars` labels the row.
+/// One row: the model and Savitsky at `case`'s speed (calm water). `rest` is the attitude of
+/// the hull floating at rest ([`rest_attitude`]), the datum of both CG rises; `particulars`
+/// labels the row. The model's numbers are [`calm_condition_from_rest`]'s, the run command's.
 pub fn calm_row(
     case: &Case,
-    rest_depth_m: f64,
+    rest: &Attitude,
     settings: &PorpoisingSettings,
     particulars: &str,
 ) -> CalmRow {
     let b = case.hull.beam_m;
     let finite = |x: f64| x.is_finite().then_some(x);
-    let model = model_at_speed(case, rest_depth_m, settings);
+    let model = calm_condition_from_rest(case, rest, settings);
     let sav = savitsky(&savitsky_input(case));
     let mut row = CalmRow::blank(case, particulars);
     match model {
-        Ok(m) => {
-            let s = &m.stability;
+        Ok((_, r, s)) => {
             let da_deg = finite(s.pitch_double_amplitude_rad.to_degrees());
-            row.trim_deg = Some(m.trim_rad.to_degrees());
-            row.cg_rise_m = Some(m.cg_rise_m);
-            row.cg_rise_over_beam = Some(m.cg_rise_m / b);
-            row.resistance_over_weight = Some(m.resistance.0);
-            row.pressure_resistance_over_weight = Some(m.resistance.1);
-            row.friction_resistance_over_weight = Some(m.resistance.2);
-            row.wetted_keel_over_beam = Some(m.wetted_keel_m / b);
+            row.trim_deg = Some(r.trim_deg);
+            row.cg_rise_m = Some(r.cg_rise_m);
+            row.cg_rise_over_beam = Some(r.cg_rise_over_beam);
+            row.resistance_over_weight = Some(r.resistance_over_weight);
+            row.pressure_resistance_over_weight = Some(r.pressure_resistance_over_weight);
+            row.friction_resistance_over_weight = Some(r.friction_resistance_over_weight);
+            row.wetted_keel_over_beam = Some(r.wetted_keel_over_beam);
             let l = case.hull.length_m;
-            let bow = m.wetted_keel_m >= l * (1.0 - BOW_IMMERSED_TOL);
+            let bow = r.wetted_keel_m >= l * (1.0 - BOW_IMMERSED_TOL);
             row.bow_immersed = Some(bow);
             let mut notes = Vec::new();
-            if let Some((t, wk)) = m.first_root {
+            if let (Some(t_deg), Some(wk)) = (r.first_root_trim_deg, r.first_root_wetted_keel_m) {
                 notes.push(format!(
-                    "the first steady root, trim {:.3}° (wetted keel {wk:.4} m{}), is left by the calm run, which settles on the equilibrium at {:.3}° reported here",
-                    t.to_degrees(),
+                    "the first steady root, trim {t_deg:.3}° (wetted keel {wk:.4} m{}), is left by the calm run, which settles on the equilibrium at {:.3}° reported here",
                     if wk >= l * (1.0 - BOW_IMMERSED_TOL) {
                         ", keel wet to the bow"
                     } else {
                         ""
                     },
-                    m.trim_rad.to_degrees()
+                    r.trim_deg
                 ));
             }
             if bow {
                 notes.push(format!(
                     "keel wet to the bow (wetted keel {:.4} m = L {l} m) at trim {:.3}°: the prismatic model has no bow shape, so this attitude is outside what it describes",
-                    m.wetted_keel_m,
-                    m.trim_rad.to_degrees()
+                    r.wetted_keel_m, r.trim_deg
                 ));
             }
             row.model_notes = notes.join("; ");
@@ -295,7 +247,7 @@ pub fn calm_row(
         Err(e) => row.error = format!("steady running attitude: {e}"),
     }
     match sav {
-        Ok(r) => fill_savitsky(&mut row, &r, rest_depth_m, b),
+        Ok(r) => fill_savitsky(&mut row, &r, rest.depth_m, b),
         Err(e) => row.savitsky_notes = format!("no Savitsky prediction: {e}"),
     }
     row
@@ -369,7 +321,7 @@ pub fn sweep(
         |&u| {
             Ok(calm_row(
                 &case_at_speed(case, u),
-                rest.depth_m,
+                &rest,
                 settings,
                 particulars,
             ))

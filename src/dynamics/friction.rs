@@ -6,6 +6,11 @@
 /// Below this Reynolds number the ITTC-1957 line is evaluated at this value: the line is a
 /// turbulent-flow fit (it diverges at Re = 100), and a hull whose wetted length shrinks to a
 /// few millimetres must not get an unbounded friction coefficient. 1e5 caps C_F at 0.0083.
+///
+/// The one low-Reynolds rule of the crate: the time-domain model and Savitsky's prediction
+/// (`savitsky`, on `V_1 λ_w B / ν`) both use [`ittc57`], so at the same Reynolds number they
+/// use the same C_F. (Savitsky's prediction used to stop with an error at Re ≤ 100 and to
+/// extrapolate the line between 100 and 1e5; at the Fridsma models' Re ≈ 10⁶ nothing changes.)
 pub const MIN_REYNOLDS: f64 = 1e5;
 
 /// ITTC-1957 model–ship correlation line C_F(Re), with Re clamped below at [`MIN_REYNOLDS`].

@@ -239,6 +239,21 @@ impl PlaningModel {
     pub fn station_acceleration_m_s2(x_m: f64, theta_rad: f64, e: &Evaluation) -> f64 {
         e.z_ddot_m_s2 - x_m * e.theta_ddot_rad_s2 * theta_rad.cos()
     }
+
+    /// The reported accelerations: upward, in g (`gravity_m_s2`), at G (`−z̈_G/g`) and at the
+    /// body station `bow_x_m` (Fridsma's bow gauge, [`PrismaticHull::bow_gauge_x_m`]), from the
+    /// evaluation `e` at trim `theta_rad` (docs/conventions.md, "Outputs").
+    pub fn upward_accelerations_g(
+        bow_x_m: f64,
+        gravity_m_s2: f64,
+        theta_rad: f64,
+        e: &Evaluation,
+    ) -> (f64, f64) {
+        (
+            -e.z_ddot_m_s2 / gravity_m_s2,
+            -Self::station_acceleration_m_s2(bow_x_m, theta_rad, e) / gravity_m_s2,
+        )
+    }
 }
 
 /// Crossing-scan intervals of a Gauss rule for `hull` in `wave`.

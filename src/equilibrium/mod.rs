@@ -61,7 +61,8 @@ pub enum EquilibriumError {
 }
 
 /// Trim search range (deg): covers a hull at rest (a few degrees either way) and any planing
-/// attitude the model means anything for.
+/// attitude the model means anything for, and is wider than the envelope of reportable results
+/// (the crate's trim limits are listed in [`crate::envelope`]).
 pub const TRIM_SEARCH_DEG: (f64, f64) = (-10.0, 30.0);
 /// Scan step of the trim bracket search (deg).
 const TRIM_SCAN_STEP_DEG: f64 = 0.25;

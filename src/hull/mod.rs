@@ -66,8 +66,15 @@ impl PrismaticHull {
         self.bow_x_m() - 0.1 * self.length_m
     }
 
-    /// Vertical lever of the friction force below G, `x_D = VCG − (B/4) tanβ` (MODEL.md).
+    /// Vertical lever of the friction force below G, [`friction_lever_m`] of this hull.
     pub fn friction_lever_m(&self) -> f64 {
-        self.vcg_m - 0.25 * self.beam_m * self.deadrise_rad.tan()
+        friction_lever_m(self.vcg_m, self.beam_m, self.deadrise_rad)
     }
+}
+
+/// Vertical lever of the friction force below G, `x_D = VCG − (B/4) tanβ` (MODEL.md, "Totals,
+/// friction": D acts along the keel at the mean depth of the bottom's centroid of girth), for
+/// the model and for Savitsky's moment balance alike.
+pub fn friction_lever_m(vcg_m: f64, beam_m: f64, deadrise_rad: f64) -> f64 {
+    vcg_m - 0.25 * beam_m * deadrise_rad.tan()
 }

@@ -1,4 +1,6 @@
-//! Savitsky's (1964) empirical fits and the ITTC-1957 friction line, one function per formula.
+//! Savitsky's (1964) empirical fits, one function per formula. The beam Froude number, the
+//! ITTC-1957 line and the friction lever are the model's own ([`crate::units::beam_froude`],
+//! [`crate::dynamics::friction::ittc57`], [`crate::hull::friction_lever_m`]).
 //!
 //! Every argument is SI and radians. Savitsky fitted his lift relations with the trim τ and the
 //! deadrise β **in degrees**, so the functions below convert to degrees internally, only where a
@@ -11,11 +13,6 @@ use std::f64::consts::PI;
 /// Maximum iterations of the safeguarded Newton solves; each halves its bracket at worst, so
 /// 200 is far more than the ~1100 binary exponents an f64 bracket can span once doubling found it.
 const MAX_ITERATIONS: usize = 200;
-
-/// Beam Froude number `C_v = U0 / √(g B)` (MODEL.md, Savitsky 1964).
-pub fn beam_froude(speed_m_s: f64, gravity_m_s2: f64, beam_m: f64) -> f64 {
-    speed_m_s / (gravity_m_s2 * beam_m).sqrt()
-}
 
 /// Lift coefficient of the loaded hull, `C_Lβ = Δ / (½ ρ U0² B²)` (MODEL.md).
 pub fn lift_coefficient_from_load(
@@ -111,18 +108,6 @@ pub fn bottom_velocity_ratio_squared(lambda_w: f64, trim_rad: f64, deadrise_rad:
     let c = 0.012 * lambda_w.sqrt() * trim_rad.to_degrees().powf(1.1);
     let excess = c - 0.0065 * deadrise_rad.to_degrees() * c.powf(0.6);
     1.0 - excess / (lambda_w * trim_rad.cos())
-}
-
-/// ITTC-1957 model–ship correlation line `C_F = 0.075 / (log10 Re − 2)²` (MODEL.md, "Totals,
-/// friction"). Defined for `Re > 100`; returns `None` otherwise.
-pub fn ittc1957_friction_coefficient(reynolds: f64) -> Option<f64> {
-    let d = reynolds.log10() - 2.0;
-    (reynolds.is_finite() && d > 0.0).then(|| 0.075 / (d * d))
-}
-
-/// Friction lever below G, `x_D = VCG − (B/4) tanβ` (MODEL.md, "Totals, friction").
-pub fn friction_lever_m(vcg_m: f64, beam_m: f64, deadrise_rad: f64) -> f64 {
-    vcg_m - 0.25 * beam_m * deadrise_rad.tan()
 }
 
 /// Root of an increasing function `f` (returning value and derivative) with `f(lo) ≤ 0`.

@@ -16,10 +16,11 @@ pub mod range;
 #[cfg(test)]
 mod tests;
 
+use crate::dynamics::friction::ittc57;
+use crate::{hull, units};
 use fits::{
-    beam_froude, bottom_velocity_ratio_squared, centre_of_pressure_m, friction_lever_m,
-    ittc1957_friction_coefficient, keel_and_chine_wetted_m, lift_coefficient_from_load,
-    wetted_length_ratio, zero_deadrise_lift_from_c_l_beta,
+    bottom_velocity_ratio_squared, centre_of_pressure_m, keel_and_chine_wetted_m,
+    lift_coefficient_from_load, wetted_length_ratio, zero_deadrise_lift_from_c_l_beta,
 };
 
 /// Trim interval searched for the moment-balance root, degrees (inputs to the search only).
@@ -275,10 +276,10 @@ fn loading(input: &SavitskyInput) -> Result<Loading, SavitskyError> {
         },
     )?;
     Ok(Loading {
-        beam_froude: beam_froude(input.speed_m_s, input.gravity_m_s2, input.beam_m),
+        beam_froude: units::beam_froude(input.speed_m_s, input.beam_m, input.gravity_m_s2),
         c_l_beta,
         c_l0,
-        friction_lever_m: friction_lever_m(input.vcg_m, input.beam_m, input.deadrise_rad),
+        friction_lever_m: hull::friction_lever_m(input.vcg_m, input.beam_m, input.deadrise_rad),
     })
 }
 
@@ -296,9 +297,13 @@ fn attitude(input: &SavitskyInput, l: &Loading, trim_rad: f64) -> Result<Attitud
     }
     let v1 = input.speed_m_s * v_ratio_sq.sqrt();
     let reynolds = v1 * lambda_w * b / input.kinematic_viscosity_m2_s;
-    let c_f = ittc1957_friction_coefficient(reynolds)
-        .ok_or_else(|| format!("Reynolds number {reynolds:.4e} ≤ 100, ITTC-1957 undefined"))?
-        + input.roughness_allowance;
+    if !(reynolds.is_finite() && reynolds > 0.0) {
+        return Err(format!(
+            "Reynolds number {reynolds:.4e} not finite and positive"
+        ));
+    }
+    // The model's ITTC-1957 line, with its one low-Reynolds rule (held below MIN_REYNOLDS).
+    let c_f = ittc57(reynolds) + input.roughness_allowance;
     // MODEL.md: D_f = ½ ρ V_1² λ_w B² C_F / cosβ.
     let friction_n =
         0.5 * input.density_kg_m3 * v1 * v1 * lambda_w * b * b * c_f / input.deadrise_rad.cos();

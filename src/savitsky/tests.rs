@@ -109,15 +109,6 @@ fn friction_follows_ittc_line_on_bottom_velocity() {
 }
 
 #[test]
-fn ittc_line_closed_form() {
-    // log10 Re − 2 = 5 at Re = 1e7 and 4 at Re = 1e6.
-    assert!(rel(ittc1957_friction_coefficient(1e7).unwrap(), 0.075 / 25.0) < CLOSED_FORM_TOL);
-    assert!(rel(ittc1957_friction_coefficient(1e6).unwrap(), 0.075 / 16.0) < CLOSED_FORM_TOL);
-    assert_eq!(ittc1957_friction_coefficient(100.0), None);
-    assert_eq!(ittc1957_friction_coefficient(f64::NAN), None);
-}
-
-#[test]
 fn trim_falls_with_speed_in_the_planing_range() {
     // At high C_v the centre of pressure tends to l_p = 0.75 λ_w B, so holding it at LCG fixes
     // λ_w ≈ LCG/(0.75 B); the λ_w^2.5/C_v² term fades and C_L0 ∝ 1/U0², so τ^1.1 ∝ 1/U0² and

@@ -21,7 +21,7 @@ impl TransomCorrection {
         speed_m_s: f64,
         gravity_m_s2: f64,
     ) -> Self {
-        let cv = speed_m_s / (gravity_m_s2 * beam_m).sqrt();
+        let cv = crate::units::beam_froude(speed_m_s, beam_m, gravity_m_s2);
         let length_scale_m = if enabled && cv > 0.0 {
             0.34 * beam_m * cv / 2.5
         } else {

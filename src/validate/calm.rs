@@ -5,9 +5,10 @@
 //! calm speed-sweep library function (issue 3, `planing calm`) is meant to replace
 //! [`calm_sweep`]'s body; the report only needs [`CalmRow`]s.
 
+use crate::calm::savitsky_input;
 use crate::io::case::{CaseError, CaseFile, SpeedSpec};
 use crate::run::calm_condition;
-use crate::savitsky::{SavitskyInput, savitsky};
+use crate::savitsky::savitsky;
 use crate::sweep::{self, Outcome, SweepError};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -54,19 +55,7 @@ fn calm_row(label: &str, file: &CaseFile, v_over_sqrt_l: f64) -> Result<CalmRow,
     let case = f.resolve().map_err(|e| e.to_string())?;
     let (_, eq, _) = calm_condition(&case).map_err(|e| e.to_string())?;
     let h = &case.hull;
-    let w = &case.water;
-    let input = SavitskyInput {
-        beam_m: h.beam_m,
-        deadrise_rad: h.deadrise_rad,
-        lcg_from_transom_m: h.lcg_from_transom_m,
-        vcg_m: h.vcg_m,
-        weight_n: h.mass_kg * w.gravity_m_s2,
-        speed_m_s: case.speed_m_s,
-        density_kg_m3: w.density_kg_m3,
-        kinematic_viscosity_m2_s: w.kinematic_viscosity_m2_s,
-        gravity_m_s2: w.gravity_m_s2,
-        roughness_allowance: case.model.roughness_allowance,
-    };
+    let input = savitsky_input(&case);
     let nan = f64::NAN;
     let mut row = CalmRow {
         study: label.to_owned(),

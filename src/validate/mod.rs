@@ -13,7 +13,7 @@ pub mod errors;
 pub mod report;
 
 use crate::integrate::Scheme;
-use crate::io::case::{CaseError, CaseFile, HullSpec, SpeedSpec};
+use crate::io::case::{CaseError, CaseFile};
 use crate::io::presets;
 use crate::model::ModelOptions;
 use crate::rao::{RaoError, RaoStudy, RaoSweep, run_studies};
@@ -137,40 +137,17 @@ pub enum ValidateError {
     Reference(#[from] ReferenceError),
 }
 
-/// Model A or B with Fridsma's own particulars as source S1 transcribes them (data/
-/// fridsma1969_model_particulars.csv): b = 9 in = 0.2286 m, L = 5b = 1.143 m, β = 20°,
-/// C_Δ = ∇/b³ = 0.608 (fresh water), VCG = 0.294 b; A: LCG 0.59 L aft of the stem (0.41 L from
-/// the transom), gyradius 0.251 L, V/√L 4; B: LCG 0.62 L aft of the stem, gyradius 0.255 L,
-/// V/√L 6. `None` for other letters.
+/// Model A or B with Fridsma's own particulars as source S1 transcribes them: the presets
+/// `fridsma-a-r1275` / `fridsma-b-r1275` (their numbers and sources are in `io::presets`),
+/// named `fridsma-a-own` / `fridsma-b-own` in the report. `None` for other letters.
 pub fn fridsma_particulars(model: &str) -> Option<CaseFile> {
-    let (lcg_aft_of_stem, gyradius, v) = match model {
-        "A" => (0.59, 0.251, 4.0),
-        "B" => (0.62, 0.255, 6.0),
+    let preset = match model {
+        "A" => "fridsma-a-r1275",
+        "B" => "fridsma-b-r1275",
         _ => return None,
     };
-    let beam_m = 0.2286;
-    let length_m = 5.0 * beam_m;
-    let mut f = presets::preset(if model == "A" {
-        "fridsma-a"
-    } else {
-        "fridsma-b"
-    })
-    .ok()?;
+    let mut f = presets::preset(preset).ok()?;
     f.name = Some(format!("fridsma-{}-own", model.to_lowercase()));
-    f.hull = HullSpec {
-        length_m,
-        beam_m,
-        deadrise_deg: 20.0,
-        lcg_from_transom_m: (1.0 - lcg_aft_of_stem) * length_m,
-        vcg_m: 0.294 * beam_m,
-        mass_kg: None,
-        displacement_m3: Some(0.608 * beam_m.powi(3)),
-        gyradius_m: gyradius * length_m,
-    };
-    f.speed = SpeedSpec {
-        v_over_sqrt_l: Some(v),
-        ..SpeedSpec::default()
-    };
     Some(f)
 }
 

@@ -182,8 +182,9 @@ pub fn record_run(case: &Case, window: &StudyWindow) -> Result<RunRecord, RunErr
             t_s.push(s.t_s);
             sig[0].push(-s.state[DEPTH] / window.heave_scale_m);
             sig[1].push(s.state[PITCH] / window.pitch_scale_rad);
-            sig[2].push(-e.z_ddot_m_s2 / g);
-            sig[3].push(-PlaningModel::station_acceleration_m_s2(bow_x, s.state[PITCH], e) / g);
+            let (cg_up, bow_up) = PlaningModel::upward_accelerations_g(bow_x, g, s.state[PITCH], e);
+            sig[2].push(cg_up);
+            sig[3].push(bow_up);
         }
         ControlFlow::Continue(())
     })?;
