@@ -12,8 +12,9 @@
 //! is an error only where a steady attitude is required ([`require_steady`]).
 
 use crate::equilibrium::{PorpoisingReport, PorpoisingSettings, Verdict};
-use crate::io::case::Case;
+use crate::io::case::{Case, NumericsSpec};
 use crate::run::RunResult;
+use crate::strip::QuadratureChoice;
 use crate::waves::Wave;
 use serde::Serialize;
 
@@ -105,6 +106,12 @@ pub enum Warning {
         beam_froude: f64,
         minimum: f64,
     },
+    #[error("numerics.{field} = {value} has no effect: it applies only {applies_only}")]
+    IgnoredOption {
+        field: &'static str,
+        value: String,
+        applies_only: &'static str,
+    },
     #[error("{0}")]
     Porpoising(Porpoising),
 }
@@ -147,10 +154,12 @@ pub fn check_case(case: &Case) -> Vec<Warning> {
                 suggested_dt_s: period_s / MIN_STEPS_PER_ENCOUNTER_PERIOD,
             });
         }
-        // Uniform strips: spacing L/N (strip width, MODEL.md "Uniform strips").
+        // Uniform strips: spacing L/N (strip width, MODEL.md "Uniform strips"). The Gauss rule
+        // places its nodes on each smooth piece; `sections` does not set its spacing.
         let spacing_m = case.hull.length_m / n.sections as f64;
         let per_wavelength = w.length_m / spacing_m;
-        if per_wavelength < MIN_STATIONS_PER_WAVELENGTH {
+        let uniform = matches!(n.quadrature, QuadratureChoice::Uniform { .. });
+        if uniform && per_wavelength < MIN_STATIONS_PER_WAVELENGTH {
             out.push(Warning::CoarseSections {
                 sections: n.sections,
                 spacing_m,
@@ -162,6 +171,7 @@ pub fn check_case(case: &Case) -> Vec<Warning> {
             });
         }
     }
+    out.extend(ignored_options(case));
     let v_over_sqrt_l = case.v_over_sqrt_l();
     if v_over_sqrt_l < MIN_PLANING_V_OVER_SQRT_L {
         out.push(Warning::SpeedBelowPlaning {
@@ -170,6 +180,55 @@ pub fn check_case(case: &Case) -> Vec<Warning> {
             beam_froude: case.beam_froude(),
             minimum: MIN_PLANING_V_OVER_SQRT_L,
         });
+    }
+    out
+}
+
+/// Options a case gives that its other choices make inert (a value other than the default):
+/// `sections` under the Gauss rule, `nodes_per_piece` under uniform strips, `rtol`/`atol` with a
+/// fixed-step integrator. They are accepted, so that one case file serves a study over
+/// quadratures and integrators (`planing converge`), and reported here.
+pub fn ignored_options(case: &Case) -> Vec<Warning> {
+    let n = &case.numerics;
+    let defaults = NumericsSpec::default();
+    let mut out = Vec::new();
+    let mut ignored = |field, value: String, applies_only| {
+        out.push(Warning::IgnoredOption {
+            field,
+            value,
+            applies_only,
+        })
+    };
+    match n.quadrature {
+        QuadratureChoice::Gauss { .. } if n.sections != defaults.sections => ignored(
+            "sections",
+            n.sections.to_string(),
+            "with quadrature = \"uniform\" (the Gauss rule uses nodes_per_piece)",
+        ),
+        QuadratureChoice::Uniform { .. } if n.nodes_per_piece != defaults.nodes_per_piece => {
+            ignored(
+                "nodes_per_piece",
+                n.nodes_per_piece.to_string(),
+                "with quadrature = \"gauss\"",
+            )
+        }
+        _ => {}
+    }
+    if !n.integrator.is_adaptive() {
+        if n.adaptive.rtol != defaults.rtol {
+            ignored(
+                "rtol",
+                n.adaptive.rtol.to_string(),
+                "with integrator = \"dopri\"",
+            );
+        }
+        if n.adaptive.atol != defaults.atol {
+            ignored(
+                "atol",
+                n.adaptive.atol.to_string(),
+                "with integrator = \"dopri\"",
+            );
+        }
     }
     out
 }
@@ -277,6 +336,46 @@ mod tests {
             shown.contains("10 sections") && shown.contains("≥ 20"),
             "{shown}"
         );
+    }
+
+    #[test]
+    fn options_another_choice_makes_inert_are_reported() {
+        let with = |edit: &dyn Fn(&mut crate::io::case::NumericsSpec)| {
+            let mut f = presets::preset("fridsma-b").unwrap();
+            edit(&mut f.numerics);
+            ignored_options(&f.resolve().unwrap())
+        };
+        let fields = |w: Vec<Warning>| -> Vec<&'static str> {
+            w.into_iter()
+                .map(|w| match w {
+                    Warning::IgnoredOption { field, .. } => field,
+                    other => panic!("{other}"),
+                })
+                .collect()
+        };
+        // Defaults: nothing given that does not act.
+        assert!(with(&|_| {}).is_empty());
+        // Uniform strips (default) with a Gauss resolution and rk4 (default) with tolerances.
+        let w = with(&|n| {
+            n.nodes_per_piece = 12;
+            n.rtol = 1e-7;
+            n.atol = 1e-9;
+        });
+        assert_eq!(fields(w), ["nodes_per_piece", "rtol", "atol"]);
+        // Gauss with a uniform resolution; dopri uses its tolerances.
+        let w = with(&|n| {
+            n.quadrature = crate::io::case::QuadratureKind::Gauss;
+            n.sections = 200;
+            n.integrator = crate::integrate::Scheme::Dopri;
+            n.rtol = 1e-7;
+        });
+        assert_eq!(fields(w), ["sections"]);
+        // Each acts where it belongs: no warning.
+        let w = with(&|n| {
+            n.quadrature = crate::io::case::QuadratureKind::Gauss;
+            n.nodes_per_piece = 12;
+        });
+        assert!(w.is_empty());
     }
 
     #[test]

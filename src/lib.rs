@@ -5,7 +5,7 @@
 //! extended by Kanyoo, Taunton & Blake. The physics and its conventions are stated in
 //! `docs/model.md` (a copy of the project's MODEL.md) and `docs/conventions.md`.
 //!
-//! The crate is a pipeline; each stage depends only on the ones before it:
+//! The crate is a pipeline; the arrows are the flow of data:
 //!
 //! ```text
 //! hull → waves → strip (sections, quadrature, integrals C_A…C_R) → dynamics (2×2 solve,
@@ -14,6 +14,13 @@
 //! → analysis (statistics, steady state, RMSE) → studies (calm, rao, verify, validate; sweep)
 //! → io (case files, presets, CSV/JSON, plots, report)
 //! ```
+//!
+//! It is not a strict layering, and these are the places where a stage uses a later one: the
+//! model (`dynamics`) implements `integrate::OdeSystem`, so the integrators know nothing of
+//! it; a case's input type is `io::case::Case`, which `run`, `calm`, `rao`, `verify`,
+//! `validate` and `diagnostics` take; `diagnostics` judges `run` results (and shares the
+//! planing-speed limit of `calm`); `io` writes every stage's results (summaries, plots); and
+//! `reference` uses `io`'s case types. Below `run` nothing depends on the studies.
 //!
 //! | module | concept |
 //! |---|---|

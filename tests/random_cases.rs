@@ -297,6 +297,7 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
                 Warning::CoarseTimeStep { .. } => "coarse time step",
                 Warning::CoarseSections { .. } => "coarse sections",
                 Warning::SpeedBelowPlaning { .. } => "speed below planing",
+                Warning::IgnoredOption { .. } => "option without effect",
                 Warning::Porpoising(_) => "calm run not settled",
             };
             *warnings.lock().unwrap().entry(kind).or_default() += 1;

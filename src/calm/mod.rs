@@ -9,12 +9,15 @@
 //!
 //! | file | concept |
 //! |---|---|
-//! | `attitude.rs` | which steady attitude is reported when the model has two |
 //! | `speeds.rs` | `FROM:TO:STEP` ranges, the below-planing warning |
-//! | `porpoising.rs` | the calm march and its settles/porpoises verdict |
 //! | `measured.rs` | Fridsma's measured calm-water points (compiled-in data file) |
 //! | `plots.rs` | trim, CG rise/B and R_T/Δ against V/√L |
 //! | `summary.rs` | the sweep's summary (settings, lowest porpoising speed, wall time) |
+//!
+//! Which steady attitude is reported when the model has two (`equilibrium/roots_near.rs`,
+//! [`crate::equilibrium::running_attitude`]), the calm march and its settles/porpoises verdict
+//! (`equilibrium/porpoising.rs`) and each row's model numbers
+//! ([`crate::run::calm_condition_from_rest`], shared with `planing run`) live outside this module.
 
 pub mod measured;
 pub mod plots;

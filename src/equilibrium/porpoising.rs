@@ -248,6 +248,10 @@ pub fn judge(
 /// March `model` in calm water from `start` with the pitch disturbed by
 /// `settings.disturbance_rad`, using `scheme` and step `dt_s`, and judge the window after the
 /// transient. A march that blows up gives [`Verdict::Diverged`] with the error text.
+///
+/// The march is always fixed-step: with [`Scheme::Dopri`] it runs Dormand–Prince's 5th-order
+/// formula at `dt_s` (no error control), so the verdict, and the running attitude chosen from
+/// it, do not depend on the adaptive tolerances (docs/case-files.md, `dt_s`).
 pub fn calm_march(
     model: &PlaningModel,
     start: Attitude,

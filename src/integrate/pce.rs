@@ -11,7 +11,7 @@ use super::{OdeSystem, StepOutcome, StepRule};
 /// ```
 ///
 /// Local error O(h³), global error O(h²); 2 right-hand-side evaluations per step. The
-/// tableau is [`HEUN`](super::tableau::HEUN).
+/// tableau is `HEUN` in `tableau.rs`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Pce;
 

@@ -14,7 +14,7 @@ use super::{OdeSystem, StepOutcome, StepRule};
 /// ```
 ///
 /// Global error O(h⁴); 4 right-hand-side evaluations per step. The tableau is
-/// [`RK4`](super::tableau::RK4).
+/// `RK4` in `tableau.rs`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rk4;
 

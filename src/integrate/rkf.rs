@@ -16,7 +16,7 @@ use super::{OdeSystem, StepOutcome, StepRule, max_abs_diff};
 /// treats RKF as a 4th-order method beside RK4 and RKM. The sixth stage is still evaluated so
 /// that the embedded estimate `|ŷ − y|∞` is reported each step; hence 6 right-hand-side
 /// evaluations per step, and global error O(h⁴). The tableau is
-/// [`FEHLBERG`](super::tableau::FEHLBERG).
+/// `FEHLBERG` in `tableau.rs`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rkf;
 

@@ -20,7 +20,7 @@ use super::{OdeSystem, StepOutcome, StepRule, max_abs_diff};
 /// problems (both are h⁵λ⁵/720 for y' = λy) and is only a rough guide otherwise. Global error
 /// O(h⁴); 5 right-hand-side evaluations per step. The stability polynomial is
 /// `1 + z + z²/2 + z³/6 + z⁴/24 + z⁵/144`, so it is 4th order (not 5th) on linear problems too.
-/// The tableau is [`MERSON`](super::tableau::MERSON).
+/// The tableau is `MERSON` in `tableau.rs`.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rkm;
 

@@ -244,6 +244,9 @@ pub struct Numerics {
     pub steady_tolerance: f64,
     /// The quadrature along the keel with its resolution.
     pub quadrature: QuadratureChoice,
+    /// `nodes_per_piece` as given (used only by the Gauss rule; kept so that a value given
+    /// with uniform strips can be reported as having no effect).
+    pub nodes_per_piece: usize,
     /// Settings of the adaptive integrator (used when `integrator` is `dopri`).
     pub adaptive: AdaptiveSettings,
 }
@@ -659,6 +662,7 @@ impl CaseFile {
             steady_cycles: n.steady_cycles,
             steady_tolerance: n.steady_tolerance,
             quadrature,
+            nodes_per_piece: n.nodes_per_piece,
             adaptive,
         })
     }
