@@ -3,7 +3,7 @@
 //! back and lands with a finite impact, and a wave run in which the hull flies completes and
 //! reports its flights.
 
-use planing::dynamics::PITCH;
+use planing::dynamics::{PITCH, PlaningModel};
 use planing::io::presets::{preset, regular_wave};
 use planing::run::{flight_statistics, model_of, run_case};
 use planing::simulate::march;
@@ -59,14 +59,9 @@ fn drop_and_land(case: &planing::io::case::Case) {
             }
             t.push(s.t_s);
             wet.push(w);
-            cg.push(-e.z_ddot_m_s2 / g);
-            bow.push(
-                -planing::dynamics::PlaningModel::station_acceleration_m_s2(
-                    bow_x,
-                    s.state[PITCH],
-                    e,
-                ) / g,
-            );
+            let (cg_up, bow_up) = PlaningModel::upward_accelerations_g(bow_x, g, s.state[PITCH], e);
+            cg.push(cg_up);
+            bow.push(bow_up);
             ControlFlow::Continue(())
         },
     )

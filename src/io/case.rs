@@ -256,6 +256,9 @@ pub struct Numerics {
     pub steady_max_period: usize,
     /// The quadrature along the keel with its resolution.
     pub quadrature: QuadratureChoice,
+    /// `nodes_per_piece` as given (used only by the Gauss rule; kept so that a value given
+    /// with uniform strips can be reported as having no effect).
+    pub nodes_per_piece: usize,
     /// Settings of the adaptive integrator (used when `integrator` is `dopri`).
     pub adaptive: AdaptiveSettings,
 }
@@ -682,6 +685,7 @@ impl CaseFile {
             steady_tolerance: n.steady_tolerance,
             steady_max_period: n.steady_max_period,
             quadrature,
+            nodes_per_piece: n.nodes_per_piece,
             adaptive,
         })
     }
