@@ -5,11 +5,13 @@
 //! (`run::flight`); the flights of the whole run are reported with it.
 
 mod flight;
+mod irregular;
 mod response;
 #[cfg(test)]
 mod tests;
 
 pub use flight::{FlightStatistics, flight_statistics};
+pub use irregular::{IrregularResponse, PeakSummary, analyse_irregular};
 pub use response::{
     AccelStatistics, MIN_RESPONSE_CYCLES, MotionStatistics, Normalisation, Response, ResponseError,
     ResponseTracker, Signals, SteadyReport, StopReason, SummaryStats, analyse,
@@ -117,6 +119,8 @@ pub struct RunResult {
     pub history: Vec<HistoryRow>,
     pub signals: Signals,
     pub response: Option<Response>,
+    /// In an irregular sea: the record's statistics after the ramp (`response` is `None`).
+    pub irregular: Option<IrregularResponse>,
     /// Flights over the whole run (after the start; the ramp included).
     pub flight: FlightStatistics,
     pub march: MarchStats,
@@ -129,7 +133,7 @@ pub fn model_of(case: &Case) -> PlaningModel {
         case.hull,
         case.water,
         case.speed_m_s,
-        case.wave,
+        case.wave.clone(),
         case.model,
         case.numerics.quadrature,
         case.numerics.ramp_s,
@@ -260,10 +264,11 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
     let mut history = Vec::with_capacity(cap / n.output_every_steps as usize + 1);
     let mut step = 0u64;
     let z_eq = eq.attitude.depth_m;
-    let wave = case.wave;
+    let wave = &case.wave;
     let ramp_s = n.ramp_s;
-    let mut tracker = match case.wave {
-        Wave::Calm => None,
+    let mut tracker = match &case.wave {
+        // An irregular record runs its whole duration (no steady state to wait for).
+        Wave::Calm | Wave::Irregular(_) => None,
         Wave::Regular(w) => {
             let period = w.encounter_period_s(case.speed_m_s);
             let norm = Normalisation {
@@ -355,6 +360,10 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         let t_end = signals.t_s.last().copied().unwrap_or(0.0);
         envelope.check_raos(r.heave_rao, r.pitch_rao, t_end, &y_end)?;
     }
+    let irregular = case.wave.irregular().map(|sea| {
+        let we = sea.peak_encounter_frequency_rad_s(case.speed_m_s, g);
+        analyse_irregular(&signals, ramp_s, std::f64::consts::TAU / we)
+    });
     let flight = flight_statistics(
         &signals.t_s,
         &signals.wetted_keel_m,
@@ -370,6 +379,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         history,
         signals,
         response,
+        irregular,
         flight,
         march: stats,
         wall_time_s: clock.elapsed().as_secs_f64(),

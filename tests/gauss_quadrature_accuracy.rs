@@ -132,16 +132,21 @@ fn gauss_pieces_match_a_5000_station_reference_to_a_hundredth_of_a_percent() {
                 [z + 0.003, th + 0.01, 0.1, 0.3],
                 "calm, heaving and pitching",
             ),
-            (c.wave, 0.37, [z, th, 0.05, -0.2], "wave, t = 0.37 s"),
             (
-                c.wave,
+                c.wave.clone(),
+                0.37,
+                [z, th, 0.05, -0.2],
+                "wave, t = 0.37 s",
+            ),
+            (
+                c.wave.clone(),
                 1.1,
                 [z - 0.004, th - 0.01, -0.1, 0.4],
                 "wave, t = 1.1 s",
             ),
         ];
         for (wave, t, y, what) in states {
-            let m_ref = model(&c, wave, uniform);
+            let m_ref = model(&c, wave.clone(), uniform);
             let y = aligned(&m_ref, t, y);
             let reference = total_force(&m_ref, t, &y);
             let m = model(&c, wave, gauss);

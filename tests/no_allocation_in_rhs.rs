@@ -131,3 +131,38 @@ fn a_march_allocates_nothing_per_step_under_every_scheme_and_dopri() {
         assert_eq!(n, 0, "{scheme}: {n} allocations in a 500-step march");
     }
 }
+
+#[test]
+fn an_irregular_sea_allocates_nothing_after_a_thread_s_first_evaluation() {
+    // The irregular sums need a scratch row per field and station (a thread-local buffer,
+    // `strip::kernel`): it grows on a thread's first evaluation at the largest station count and
+    // is reused after, so evaluations and marches after the first allocate nothing.
+    use planing::io::case::{WaveKind, WaveSpec};
+    use planing::io::seaway::SpectrumKind;
+    let mut file = preset("fridsma-b").unwrap();
+    file.wave = Some(WaveSpec {
+        kind: WaveKind::Irregular,
+        spectrum: Some(SpectrumKind::Jonswap),
+        significant_height_over_beam: Some(0.222),
+        peak_period_s: Some(1.4),
+        ..WaveSpec::default()
+    });
+    let mut model = model_of(&file.resolve().unwrap());
+    let eq = steady_attitude(&model).unwrap();
+    let y = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let _ = model.evaluate(0.0, &y);
+    let (n, sum) = allocations_in(|| {
+        (0..100)
+            .map(|i| model.evaluate(0.01 * i as f64, &y).z_ddot_m_s2)
+            .sum::<f64>()
+    });
+    assert!(sum.is_finite());
+    assert_eq!(n, 0, "irregular sea: {n} allocations in 100 evaluations");
+    let (n, result) = allocations_in(|| {
+        march(&mut model, Scheme::Rk4, 0.001, 0.0, y, 500, |_| {
+            ControlFlow::Continue(())
+        })
+    });
+    assert!(result.is_ok());
+    assert_eq!(n, 0, "irregular sea: {n} allocations in a 500-step march");
+}

@@ -17,6 +17,7 @@
 //! | `cycles.rs` | max and min of each cycle window `[t0 + iT, t0 + (i+1)T)` | [`Series::cycle_extrema`], [`CycleTracker::push`] |
 //! | `statistics.rs` | the seed's maxima/minima statistics about the halfway mean | [`ExtremaStatistics`], [`Summary`] |
 //! | `peak_statistics.rs` | accelerations: mean, highest, highest 1/3 and 1/10 of cycle peaks | [`PeakStatistics`] |
+//! | `record_statistics.rs` | long irregular records: zero up-crossing double amplitudes, significant values, RMS, positive peaks | [`zero_upcrossing_double_amplitudes`], [`significant`], [`positive_peaks`], [`mean_and_rms`] |
 //! | `steady.rs` | steady state from per-cycle metrics, incremental | [`SteadyDetector`], [`SteadyCriterion`], [`find_steady_window`] |
 //! | `phase.rs` | first harmonic and relative phase (positive = leads) | [`first_harmonic`], [`phase_lead`], [`Harmonic`] |
 //! | `rmse.rs` | RMSE of two histories on a common uniform grid | [`rmse`] |
@@ -46,6 +47,7 @@ mod interp;
 mod peak_statistics;
 mod peaks;
 mod phase;
+mod record_statistics;
 mod rmse;
 #[cfg(test)]
 mod robustness_tests;
@@ -59,6 +61,9 @@ pub use interp::Cursor;
 pub use peak_statistics::{PeakStatistics, highest_fraction_count};
 pub use peaks::{Extrema, Extremum, ExtremumKind, parabola_vertex};
 pub use phase::{Harmonic, first_harmonic, phase_lead, wrap_phase};
+pub use record_statistics::{
+    mean_and_rms, positive_peaks, significant, zero_upcrossing_double_amplitudes,
+};
 pub use rmse::{MAX_GRID_INTERVALS, rmse};
 pub use series::Series;
 pub use statistics::{ExtremaStatistics, Summary};

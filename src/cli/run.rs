@@ -125,6 +125,25 @@ fn print_summary(s: &RunSummary) {
             );
         }
     }
+    if let Some(r) = &s.irregular {
+        println!(
+            "irregular sea: {:.0} peak encounters after the ramp; H_1/3 met at G {:.4} m; significant heave {:.4} m (RMS {:.4}), pitch {:.3}° (RMS {:.3}°) over {} and {} zero up-crossing cycles",
+            r.encounters,
+            r.wave_at_cg_significant_m,
+            r.heave_significant_m,
+            r.heave_rms_m,
+            r.pitch_significant_deg,
+            r.pitch_rms_deg,
+            r.heave_cycles,
+            r.pitch_cycles
+        );
+        for (name, p) in [("CG", &r.cg), ("bow", &r.bow)] {
+            println!(
+                "{name} upward acceleration: mean of {} positive peaks {:.3} g, highest 1/3 {:.3} g, highest 1/10 {:.3} g, max {:.3} g",
+                p.count, p.mean_g, p.mean_highest_third_g, p.mean_highest_tenth_g, p.max_g
+            );
+        }
+    }
     let f = &s.flight;
     if f.flew() {
         println!(

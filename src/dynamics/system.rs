@@ -225,11 +225,10 @@ impl PlaningModel {
     /// The same model in another sea (the quadrature and its C_tr are kept; a Gauss rule's
     /// crossing scan follows the new wave).
     pub fn with_wave(&self, wave: Wave) -> Self {
+        let scan = scan_intervals(&self.hull, &wave);
         Self {
             wave,
-            quadrature: self
-                .quadrature
-                .with_scan_intervals(scan_intervals(&self.hull, &wave)),
+            quadrature: self.quadrature.with_scan_intervals(scan),
             ..self.clone()
         }
     }
@@ -258,7 +257,7 @@ impl PlaningModel {
 
 /// Crossing-scan intervals of a Gauss rule for `hull` in `wave`.
 fn scan_intervals(hull: &PrismaticHull, wave: &Wave) -> usize {
-    GaussPieces::scan_intervals_for(hull.length_m, wave.regular().map(|w| w.length_m))
+    GaussPieces::scan_intervals_for(hull.length_m, wave.shortest_wavelength_m())
 }
 
 impl OdeSystem<4> for PlaningModel {

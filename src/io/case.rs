@@ -93,15 +93,21 @@ pub struct SpeedSpec {
 }
 
 /// Kinds of sea a case file may name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum WaveKind {
+    #[default]
     Regular,
+    /// A long-crested irregular sea from a spectrum (`io::seaway`).
+    Irregular,
+    /// A long-crested irregular sea from a measured elevation record (`io::seaway`).
+    Record,
 }
 
-/// `[wave]` (absent: calm): one of `height_m`/`height_over_beam` and one of
-/// `length_m`/`length_over_hull`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// `[wave]` (absent: calm). Regular: one of `height_m`/`height_over_beam` and one of
+/// `length_m`/`length_over_hull`. Irregular and record: the keys after them
+/// (docs/case-files.md, `io::seaway`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WaveSpec {
     pub kind: WaveKind,
@@ -113,6 +119,44 @@ pub struct WaveSpec {
     pub length_m: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub length_over_hull: Option<f64>,
+    /// Irregular: `pierson-moskowitz`, `ittc`, `jonswap` or `table`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spectrum: Option<super::seaway::SpectrumKind>,
+    /// Irregular: H_s (m) or H_s/B, exactly one (not with `table`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub significant_height_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub significant_height_over_beam: Option<f64>,
+    /// Irregular: the peak (modal) period T_p (s); ITTC takes `mean_period_s` T_1 instead.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub peak_period_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mean_period_s: Option<f64>,
+    /// JONSWAP peak enhancement γ ≥ 1 (default 3.3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma: Option<f64>,
+    /// Number of components (default 200).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub components: Option<usize>,
+    /// Random seed of the frequencies and phases (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// Frequency range (rad/s); defaults 0.5 ω_p and 4 ω_p (a table: its own range; a record:
+    /// no upper cut).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_frequency_rad_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_frequency_rad_s: Option<f64>,
+    /// `spectrum = "table"`: CSV `omega_rad_s,density_m2_s_rad`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub table: Option<PathBuf>,
+    /// `kind = "record"`: CSV `t_s,elevation_m` at equal time steps.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub record: Option<PathBuf>,
+    /// Irregular and record: run length after the ramp in peak encounter periods (default 500;
+    /// `numerics.duration_s` overrides).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub encounters: Option<f64>,
 }
 
 /// `[numerics] quadrature`: how the sectional forces are integrated along the keel.
@@ -344,7 +388,15 @@ impl CaseFile {
         let hull = Self::resolve_hull(&self.hull, &self.water)?;
         let speed_m_s = Self::resolve_speed(&self.speed, &self.hull, &self.water)?;
         let wave = Self::resolve_wave(self.wave.as_ref(), &self.hull, &self.water, speed_m_s)?;
-        let numerics = Self::resolve_numerics(&self.numerics, &wave, speed_m_s)?;
+        let encounters = super::seaway::encounters(self.wave.as_ref())?;
+        let numerics = Self::resolve_numerics(
+            &self.numerics,
+            &wave,
+            speed_m_s,
+            self.water.gravity_m_s2,
+            encounters,
+        )?;
+        super::seaway::check_model(&wave, &self.model)?;
         Self::check_model(&self.model)?;
         Ok(Case {
             name: self.name.clone().unwrap_or_else(|| "case".to_owned()),
@@ -488,7 +540,11 @@ impl CaseFile {
     ) -> Result<Wave, CaseError> {
         let wave = match wave {
             None => Wave::Calm,
+            Some(ws) if ws.kind != WaveKind::Regular => {
+                return super::seaway::resolve_irregular(ws, h.beam_m, w.gravity_m_s2);
+            }
             Some(ws) => {
+                super::seaway::check_regular_keys(ws)?;
                 let height_m = match (ws.height_m, ws.height_over_beam) {
                     (Some(hm), None) => positive("wave.height_m", hm)?,
                     (None, Some(r)) => positive("wave.height_over_beam", r)? * h.beam_m,
@@ -560,6 +616,8 @@ impl CaseFile {
         n: &NumericsSpec,
         wave: &Wave,
         speed_m_s: f64,
+        gravity_m_s2: f64,
+        irregular_encounters: Option<f64>,
     ) -> Result<Numerics, CaseError> {
         positive("numerics.dt_s", n.dt_s)?;
         if n.sections < MIN_SECTIONS {
@@ -584,7 +642,13 @@ impl CaseFile {
                 "a finite number ≥ 0",
             ));
         }
-        let period_s = wave.regular().map(|rw| rw.encounter_period_s(speed_m_s));
+        let period_s = match wave {
+            Wave::Calm => None,
+            Wave::Regular(rw) => Some(rw.encounter_period_s(speed_m_s)),
+            Wave::Irregular(sea) => Some(
+                std::f64::consts::TAU / sea.peak_encounter_frequency_rad_s(speed_m_s, gravity_m_s2),
+            ),
+        };
         let ramp_s = period_s.map_or(0.0, |p| n.ramp_periods * p);
         if !ramp_s.is_finite() {
             return Err(CaseError::invalid(
@@ -609,6 +673,7 @@ impl CaseFile {
         } else {
             FIXED_RUN_PERIODS
         };
+        let run_periods = irregular_encounters.unwrap_or(run_periods);
         let duration_s = match n.duration_s {
             Some(d) => positive("numerics.duration_s", d)?,
             None => period_s.map_or(10.0, |p| (ramp_s + run_periods * p).max(10.0)),

@@ -1,9 +1,11 @@
 //! Input and output: case files ([`case`]), presets ([`presets`]), result files ([`output`],
-//! [`summary`]), plots ([`plot`]) and atomic writes ([`atomic`]).
+//! [`summary`]), plots ([`plot`]), atomic writes ([`atomic`]) and the irregular seaways of
+//! case files with their spectrum tables and elevation records ([`seaway`]).
 
 pub mod atomic;
 pub mod case;
 pub mod output;
 pub mod plot;
 pub mod presets;
+pub mod seaway;
 pub mod summary;

@@ -194,6 +194,7 @@ pub fn regular_wave(height_over_beam: f64, length_over_hull: f64) -> WaveSpec {
         height_over_beam: Some(height_over_beam),
         length_m: None,
         length_over_hull: Some(length_over_hull),
+        ..WaveSpec::default()
     }
 }
 

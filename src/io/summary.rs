@@ -3,7 +3,7 @@
 
 use super::case::{Case, CaseFile};
 use crate::diagnostics::{Diagnostic, check_run};
-use crate::run::{EquilibriumReport, FlightStatistics, Response, RunResult};
+use crate::run::{EquilibriumReport, FlightStatistics, IrregularResponse, Response, RunResult};
 use serde::Serialize;
 
 /// The summary of one run.
@@ -18,6 +18,9 @@ pub struct RunSummary {
     pub beam_froude: f64,
     pub equilibrium: EquilibriumReport,
     pub response: Option<Response>,
+    /// In an irregular sea: the record's statistics after the ramp (`run::irregular`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub irregular: Option<IrregularResponse>,
     /// Flights over the whole run: take-offs, landings, time airborne, re-entry accelerations
     /// (the response's own `flight` covers its analysed window).
     pub flight: FlightStatistics,
@@ -47,6 +50,7 @@ impl RunSummary {
             beam_froude: result.case.beam_froude(),
             equilibrium: result.equilibrium,
             response: result.response,
+            irregular: result.irregular,
             flight: result.flight,
             wall_time_s: result.wall_time_s,
             steps: result.march.steps,

@@ -185,7 +185,7 @@ impl Consts {
         };
         let rho = inst.density_kg_m3;
         let (a, k) = match inst.wave {
-            Wave::Calm => ([0.0; 8], 0.0),
+            Wave::Calm | Wave::Irregular(_) => ([0.0; 8], 0.0),
             Wave::Regular(w) => {
                 let (r, r_dot) = inst.ramp;
                 let (k, om, a0) = (w.wavenumber_rad_m, w.frequency_rad_s, w.amplitude_m);
@@ -252,9 +252,182 @@ pub(super) fn body<const ALL: bool>(
 ) -> ForceIntegrals {
     let k = Consts::new(inst, hull);
     match (inst.wave, inst.options.orbital_depth_decay) {
-        (Wave::Calm, _) => stations::<false, false, ALL>(inst, &k, strips),
-        (Wave::Regular(_), false) => stations::<true, false, ALL>(inst, &k, strips),
-        (Wave::Regular(_), true) => stations::<true, true, ALL>(inst, &k, strips),
+        (Wave::Calm, _) => stations::<false, false, false, ALL>(inst, &k, strips, &[]),
+        (Wave::Regular(_), false) => stations::<true, false, false, ALL>(inst, &k, strips, &[]),
+        (Wave::Regular(_), true) => stations::<true, true, false, ALL>(inst, &k, strips, &[]),
+        // The case file refuses the depth decay in irregular seas (one e^{−k d} per component
+        // would not factor out of the sums).
+        // The buffer is moved out of the thread-local and back (no allocation) so that the sums
+        // are compiled here, inside the instruction set's entry point, not in a closure.
+        (Wave::Irregular(sea), _) => {
+            let mut buf = IRREGULAR_FIELDS.with(|c| c.take());
+            irregular_fields(inst, sea, strips, &mut buf);
+            let out = stations::<false, false, true, ALL>(inst, &k, strips, &buf);
+            IRREGULAR_FIELDS.with(|c| c.replace(buf));
+            out
+        }
+    }
+}
+
+thread_local! {
+    /// The irregular sea's kinematics at every station, [`N_FIELDS`] rows of the padded station
+    /// count: grown on a thread's first evaluation at a station count, then reused (no
+    /// allocation in later evaluations).
+    static IRREGULAR_FIELDS: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Rows of the irregular fields: ζ, ζ_x, ζ_t, w_w, ∂w_w/∂x, ∂w_w/∂t (ramped, as `WavePoint`).
+const N_FIELDS: usize = 6;
+
+/// The irregular sea summed at every station into `buf` (row f at `f · n_pad ..`).
+///
+/// Cost model: per evaluation, two `sin_cos` per component (the phase at the first station and
+/// the phase step between stations; `waves::sincos`, vectorised over components) and seven
+/// scalar rotations for its phase at the eight lanes of a chunk; then per component and
+/// station one complex multiply (the phase from the chunk's anchor) and five multiply–adds,
+/// 16 flops, vectorised over the eight stations of a chunk, four components at a time so that
+/// their rotation chains overlap and each chunk's sums are loaded and stored once per four.
+#[inline(always)]
+fn irregular_fields(
+    inst: &Snapshot,
+    sea: &crate::waves::IrregularSea,
+    strips: &UniformStrips,
+    buf: &mut Vec<f64>,
+) {
+    let xs = strips.stations_m();
+    let n = xs.len();
+    let chunks = n.div_ceil(LANES);
+    let n_pad = chunks * LANES;
+    let nc = sea.components;
+    buf.clear();
+    buf.reserve(N_FIELDS * n_pad + 4 * nc);
+    buf.resize(5 * n_pad + 4 * nc, 0.0);
+    let (acc, pre) = buf.split_at_mut(5 * n_pad);
+    let ct = inst.cos_theta;
+    // x_k = x_G + x' cosθ + VCG sinθ at the first station, stations `width` apart in x'.
+    let xk0 = inst.x_g_m + xs[0] * ct + inst.vcg_m * inst.sin_theta;
+    let dx = strips.width_m() * ct;
+    let t = inst.t_s;
+    // Pass 1, over components: the anchor and step phases (vectorises).
+    {
+        let (s0, rest) = pre.split_at_mut(nc);
+        let (c0, rest) = rest.split_at_mut(nc);
+        let (sd, cd) = rest.split_at_mut(nc);
+        for j in 0..nc {
+            let kj = sea.wavenumber_rad_m[j];
+            let arg = kj * xk0 + sea.frequency_rad_s[j] * t + sea.phase_rad[j];
+            (s0[j], c0[j]) = crate::waves::sincos::sin_cos_reduced(arg);
+            (sd[j], cd[j]) = crate::waves::sincos::sin_cos_reduced(kj * dx);
+        }
+        // Arguments past the reduction's range (a record hours long) take the library's.
+        for j in 0..nc {
+            let kj = sea.wavenumber_rad_m[j];
+            let arg = kj * xk0 + sea.frequency_rad_s[j] * t + sea.phase_rad[j];
+            if arg.abs() > crate::waves::sincos::REDUCTION_LIMIT {
+                (s0[j], c0[j]) = arg.sin_cos();
+            }
+        }
+    }
+    let pre: &[f64] = pre;
+    let mut j = 0;
+    while j + 4 <= nc {
+        component_group::<4>(sea, pre, j, chunks, n_pad, acc, (xk0, dx, t));
+        j += 4;
+    }
+    while j < nc {
+        component_group::<1>(sea, pre, j, chunks, n_pad, acc, (xk0, dx, t));
+        j += 1;
+    }
+    // Ramp: ζ = r Z, ζ_x = r Z_x, ζ_t = −r W + ṙ Z, w_w = r W, w_x = r W_x, w_t = r W_t + ṙ W
+    // (as `Wave::at`); ζ_t goes in the sixth row.
+    let (r, r_dot) = inst.ramp;
+    buf.truncate(5 * n_pad);
+    buf.resize(N_FIELDS * n_pad, 0.0);
+    let (head, zt) = buf.split_at_mut(5 * n_pad);
+    for i in 0..n_pad {
+        let (z, w) = (head[i], head[2 * n_pad + i]);
+        zt[i] = -r * w + r_dot * z;
+        head[i] = r * z;
+        head[n_pad + i] *= r;
+        head[2 * n_pad + i] = r * w;
+        head[3 * n_pad + i] *= r;
+        head[4 * n_pad + i] = r * head[4 * n_pad + i] + r_dot * w;
+    }
+}
+
+/// Components `j0 .. j0 + G` added into the unramped sums `acc` (rows Z, Z_x, W, W_x, W_t).
+#[inline(always)]
+fn component_group<const G: usize>(
+    sea: &crate::waves::IrregularSea,
+    pre: &[f64],
+    j0: usize,
+    chunks: usize,
+    n_pad: usize,
+    acc: &mut [f64],
+    (xk0, dx, t): (f64, f64, f64),
+) {
+    let nc = sea.components;
+    let mut ps = [[0.0; LANES]; G];
+    let mut pc = [[0.0; LANES]; G];
+    let mut chunk_step = [(0.0, 0.0); G];
+    let mut anchor = [(0.0, 0.0); G];
+    let mut wts = [[0.0; 5]; G];
+    for g in 0..G {
+        let j = j0 + g;
+        let (sd, cd) = (pre[2 * nc + j], pre[3 * nc + j]);
+        let (mut s, mut c) = (0.0, 1.0);
+        for l in 0..LANES {
+            ps[g][l] = s;
+            pc[g][l] = c;
+            (s, c) = (s * cd + c * sd, c * cd - s * sd);
+        }
+        chunk_step[g] = (s, c);
+        anchor[g] = (pre[j], pre[nc + j]);
+        let (a, w, k) = (
+            sea.amplitude_m[j],
+            sea.frequency_rad_s[j],
+            sea.wavenumber_rad_m[j],
+        );
+        wts[g] = [a, a * k, a * w, a * w * k, a * w * w];
+    }
+    let (zr, rest) = acc.split_at_mut(n_pad);
+    let (zxr, rest) = rest.split_at_mut(n_pad);
+    let (wr, rest) = rest.split_at_mut(n_pad);
+    let (wxr, wtr) = rest.split_at_mut(n_pad);
+    for ci in 0..chunks {
+        let o = ci * LANES;
+        if ci > 0 && o.is_multiple_of(ANCHOR_STATIONS) {
+            // Re-anchor exactly (bounds the rotation's round-off, as for the regular wave).
+            for (g, an) in anchor.iter_mut().enumerate() {
+                let j = j0 + g;
+                let arg = sea.wavenumber_rad_m[j] * (xk0 + o as f64 * dx)
+                    + sea.frequency_rad_s[j] * t
+                    + sea.phase_rad[j];
+                *an = crate::waves::sincos::sin_cos(arg);
+            }
+        }
+        let z: &mut V = (&mut zr[o..o + LANES]).try_into().expect("chunk");
+        let zx: &mut V = (&mut zxr[o..o + LANES]).try_into().expect("chunk");
+        let ww: &mut V = (&mut wr[o..o + LANES]).try_into().expect("chunk");
+        let wx: &mut V = (&mut wxr[o..o + LANES]).try_into().expect("chunk");
+        let wt: &mut V = (&mut wtr[o..o + LANES]).try_into().expect("chunk");
+        let (mut az, mut azx, mut aw, mut awx, mut awt) = (*z, *zx, *ww, *wx, *wt);
+        for g in 0..G {
+            let (s0, c0) = anchor[g];
+            let wg = wts[g];
+            for l in 0..LANES {
+                let sn = s0 * pc[g][l] + c0 * ps[g][l];
+                let cs = c0 * pc[g][l] - s0 * ps[g][l];
+                az[l] += wg[0] * cs;
+                azx[l] -= wg[1] * sn;
+                aw[l] += wg[2] * sn;
+                awx[l] += wg[3] * cs;
+                awt[l] += wg[4] * cs;
+            }
+            let (sch, cch) = chunk_step[g];
+            anchor[g] = (s0 * cch + c0 * sch, c0 * cch - s0 * sch);
+        }
+        (*z, *zx, *ww, *wx, *wt) = (az, azx, aw, awx, awt);
     }
 }
 
@@ -318,10 +491,11 @@ impl Phase {
 }
 
 #[inline(always)]
-fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
+fn stations<const REGULAR: bool, const DECAY: bool, const IRREG: bool, const ALL: bool>(
     inst: &Snapshot,
     k: &Consts,
     strips: &UniformStrips,
+    fields: &[f64],
 ) -> ForceIntegrals {
     let xs = strips.stations_m();
     let ctr = strips.transom_factors();
@@ -338,7 +512,18 @@ fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
     };
     let (wk, om) = match inst.wave {
         Wave::Regular(r) => (r.wavenumber_rad_m, r.frequency_rad_s),
-        Wave::Calm => (0.0, 0.0),
+        Wave::Calm | Wave::Irregular(_) => (0.0, 0.0),
+    };
+    let n_pad = n.div_ceil(LANES) * LANES;
+    let irr = |j0: usize| -> [V; N_FIELDS] {
+        let mut f = [[0.0; LANES]; N_FIELDS];
+        if IRREG {
+            for (r, row) in f.iter_mut().enumerate() {
+                let o = r * n_pad + j0;
+                row.copy_from_slice(&fields[o..o + LANES]);
+            }
+        }
+        f
     };
     let mut phase = Phase::new(wk, om, w, inst.cos_theta);
     let full = n / LANES;
@@ -349,7 +534,16 @@ fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         }
         let x: &V = xs[j0..j0 + LANES].try_into().expect("chunk of LANES");
         let c: &V = ctr[j0..j0 + LANES].try_into().expect("chunk of LANES");
-        chunk_sums::<REGULAR, DECAY, ALL>(k, x, c, w, &[true; LANES], &phase, sums);
+        chunk_sums::<REGULAR, DECAY, IRREG, ALL>(
+            k,
+            x,
+            c,
+            w,
+            &[true; LANES],
+            &phase,
+            &irr(j0),
+            sums,
+        );
     }
     let rest = n - full * LANES;
     if rest > 0 {
@@ -364,20 +558,22 @@ fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
             c[l] = ctr[j0 + l];
             valid[l] = true;
         }
-        chunk_sums::<REGULAR, DECAY, ALL>(k, &x, &c, w, &valid, &phase, sums);
+        chunk_sums::<REGULAR, DECAY, IRREG, ALL>(k, &x, &c, w, &valid, &phase, &irr(j0), sums);
     }
     sums.finish::<ALL>(k)
 }
 
 /// One chunk's contributions (MODEL.md's section formulas, lane by lane).
 #[inline(always)]
-fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
+#[allow(clippy::too_many_arguments)]
+fn chunk_sums<const REGULAR: bool, const DECAY: bool, const IRREG: bool, const ALL: bool>(
     k: &Consts,
     x: &V,
     c_tr: &V,
     w: f64,
     valid: &[bool; LANES],
     phase: &Phase,
+    irr: &[V; N_FIELDS],
     sums: &mut Sums,
 ) {
     // Keel depth below the local surface d = z_k + ζ and immersion h.
@@ -388,6 +584,8 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         let zk = k.zk0 - x[l] * k.st;
         d[l] = if REGULAR {
             zk + k.a[0] * phase.c[l]
+        } else if IRREG {
+            zk + irr[0][l]
         } else {
             zk
         };
@@ -420,6 +618,8 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
                 k.a[5] * cs,
                 k.a[6] * cs + k.a[7] * sn,
             )
+        } else if IRREG {
+            (irr[1][l], irr[5][l], irr[2][l], irr[3][l], irr[4][l])
         } else {
             (0.0, 0.0, 0.0, 0.0, 0.0)
         };

@@ -203,4 +203,55 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn an_irregular_sea_gives_the_direct_sum_on_every_instruction_set() {
+        // The kernel rotates each component's phase from station to station; the node-by-node
+        // path calls `Wave::at`, one sin_cos per component and station. They agree to the
+        // rotation's round-off (≈ 1e-14 of the sums; forces are sums of 100 stations: 1e-11
+        // relative), and every instruction set gives the same bits.
+        use crate::strip::integrals::integrate_by_node;
+        use crate::waves::{IrregularSea, Spectrum};
+        let mut model = preset_b_like(100, ModelOptions::default());
+        let sea = IrregularSea::from_spectrum(
+            Spectrum::PiersonMoskowitz {
+                significant_height_m: 0.05,
+                peak_period_s: 1.4,
+            },
+            203,
+            5,
+            2.0,
+            18.0,
+            model.water.gravity_m_s2,
+        );
+        model.wave = Wave::Irregular(std::sync::Arc::new(sea));
+        let Quadrature::Uniform(strips) = &model.quadrature else {
+            unreachable!("PlaningModel::new builds uniform strips")
+        };
+        let paths: Vec<SimdPath> = [SimdPath::Portable, SimdPath::Avx2, SimdPath::Avx512]
+            .into_iter()
+            .filter(|&p| p <= widest())
+            .collect();
+        let rel = |a: f64, b: f64, scale: f64| (a - b).abs() / scale;
+        for i in 0..12 {
+            let t = 0.7 + 3.1 * i as f64;
+            let y = [-0.02 + 0.003 * (i % 4) as f64, 0.07, 0.1, -0.3];
+            let inst = model.snapshot(t, &y);
+            let h = &model.hull;
+            let base = integrate_on::<true>(SimdPath::Portable, &inst, h, strips);
+            for &p in &paths {
+                assert_eq!(integrate_on::<true>(p, &inst, h, strips), base, "{p:?}");
+            }
+            let direct = integrate_by_node(&inst, h, &model.quadrature);
+            let scale = direct.f_b_n.abs() + direct.f_h_no_accel_n.abs() + 1.0;
+            assert!(rel(base.f_b_n, direct.f_b_n, scale) < 1e-11, "t {t}");
+            assert!(
+                rel(base.f_h_no_accel_n, direct.f_h_no_accel_n, scale) < 1e-11,
+                "t {t}"
+            );
+            assert!(rel(base.f_cfd_n, direct.f_cfd_n, scale) < 1e-11, "t {t}");
+            assert!(rel(base.m_h_no_accel_n_m, direct.m_h_no_accel_n_m, scale) < 1e-11);
+            assert!((base.wetted_keel_m - direct.wetted_keel_m).abs() < 1e-12);
+        }
+    }
 }

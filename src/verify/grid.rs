@@ -62,8 +62,16 @@ impl StudyWindow {
         }
         let steps = (duration / grid_dt_s * (1.0 + 1e-12)).floor();
         let t_end_s = steps * grid_dt_s;
-        let (period_s, cycles, length_s, heave_scale_m, pitch_scale_rad) = match case.wave {
+        let (period_s, cycles, length_s, heave_scale_m, pitch_scale_rad) = match &case.wave {
             Wave::Calm => (None, 0, 0.5 * t_end_s, case.hull.beam_m, 1.0),
+            Wave::Irregular(_) => {
+                return Err(StudyError::Invalid {
+                    field: "wave.kind",
+                    value: "irregular".into(),
+                    allowed: "calm or regular (the convergence study compares periodic responses)"
+                        .into(),
+                });
+            }
             Wave::Regular(w) => {
                 let p = w.encounter_period_s(case.speed_m_s);
                 let cycles = ((0.5 * (t_end_s - case.numerics.ramp_s)).max(0.0) / p).floor();

@@ -114,7 +114,7 @@ pub fn model_with(case: &Case, choice: QuadratureChoice) -> PlaningModel {
         case.hull,
         case.water,
         case.speed_m_s,
-        case.wave,
+        case.wave.clone(),
         case.model,
         choice,
         case.numerics.ramp_s,

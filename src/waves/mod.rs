@@ -1,4 +1,6 @@
-//! Waves: calm water and regular linear deep-water head waves (MODEL.md, "Waves").
+//! Waves: calm water, regular linear deep-water head waves (MODEL.md, "Waves") and
+//! long-crested irregular head seas (`irregular.rs`, spectra in `spectrum.rs`; MODEL.md,
+//! "Irregular head seas"). `sincos.rs` is the branch-free `sin_cos` the irregular sums use.
 //!
 //! Amplitude a = H/2, wavelength λ, k = 2π/λ, ω = √(g k); the waves run toward −x (head seas), so
 //! a craft at speed U0 meets them at `ω_e = ω + k U0`. Elevation, upward:
@@ -10,8 +12,16 @@
 //! transient. `ζ_t` includes the ramp's own rate so that the immersion rate stays the time
 //! derivative of the immersion.
 
+pub mod irregular;
+pub mod sincos;
+pub mod spectrum;
+
+pub use irregular::IrregularSea;
+pub use spectrum::Spectrum;
+
 use serde::Serialize;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// A regular linear deep-water wave travelling toward −x.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -60,13 +70,15 @@ impl RegularWave {
 }
 
 /// The sea a run is in.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum Wave {
     /// Calm water, a = 0.
     Calm,
     /// A regular head wave.
     Regular(RegularWave),
+    /// A long-crested irregular head sea (shared: its components are read-only).
+    Irregular(Arc<IrregularSea>),
 }
 
 /// Surface elevation and orbital velocity at one earth point and instant, with the partial
@@ -121,14 +133,43 @@ impl Wave {
                     orbital_velocity_dt: a * om * om * c + r_dot * w.amplitude_m * om * s,
                 }
             }
+            Wave::Irregular(sea) => {
+                let (r, r_dot) = ramp;
+                let [z, zx, ww, wx, wt] = sea.sums_at(x_m, t_s);
+                WavePoint {
+                    elevation_m: r * z,
+                    elevation_dx: r * zx,
+                    elevation_dt_m_s: -r * ww + r_dot * z,
+                    orbital_velocity_m_s: r * ww,
+                    orbital_velocity_dx: r * wx,
+                    orbital_velocity_dt: r * wt + r_dot * ww,
+                }
+            }
         }
     }
 
     /// The regular wave, if any.
     pub fn regular(&self) -> Option<&RegularWave> {
         match self {
-            Wave::Calm => None,
+            Wave::Calm | Wave::Irregular(_) => None,
             Wave::Regular(w) => Some(w),
+        }
+    }
+
+    /// The irregular sea, if any.
+    pub fn irregular(&self) -> Option<&IrregularSea> {
+        match self {
+            Wave::Irregular(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// The shortest wavelength in the sea (m), `None` in calm water.
+    pub fn shortest_wavelength_m(&self) -> Option<f64> {
+        match self {
+            Wave::Calm => None,
+            Wave::Regular(w) => Some(w.length_m),
+            Wave::Irregular(s) => Some(s.shortest_wavelength_m()),
         }
     }
 }

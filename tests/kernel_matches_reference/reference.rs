@@ -75,8 +75,11 @@ pub fn integrals(m: &PlaningModel, t: f64, y: &State) -> Reference {
         let zk = z - x * st + vcg * ct;
         let x_dot = u0 - x * st * td + vcg * ct * td;
         // ζ = a cos(k x + ω t) (up), w_w = a ω sin(k x + ω t) (down), a = r a₀.
-        let (zeta, zeta_x, zeta_t, ww0, ww_x, ww_t, k) = match m.wave {
+        let (zeta, zeta_x, zeta_t, ww0, ww_x, ww_t, k) = match &m.wave {
             Wave::Calm => (zero, zero, zero, zero, zero, zero, zero),
+            Wave::Irregular(_) => unimplemented!(
+                "this reference covers calm and regular waves; the irregular sums are checked against the direct sum in strip::simd's tests"
+            ),
             Wave::Regular(w) => {
                 let (k, om, a0) = (
                     exact(w.wavenumber_rad_m),
