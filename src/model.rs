@@ -23,6 +23,18 @@ impl AddedMassCoefficient {
             AddedMassCoefficient::Constant(c) => c,
         }
     }
+
+    /// `∂C_m/∂x'` where the deadrise changes along the hull at `deadrise_slope_rad_m`
+    /// (MODEL.md, offsets): Payne's `−(2/π)(1 − β/π) ∂β/∂x'`; zero for a constant.
+    pub fn slope(self, deadrise_rad: f64, deadrise_slope_rad_m: f64) -> f64 {
+        match self {
+            AddedMassCoefficient::Payne => {
+                let r = 1.0 - deadrise_rad / std::f64::consts::PI;
+                -2.0 * r / std::f64::consts::PI * deadrise_slope_rad_m
+            }
+            AddedMassCoefficient::Constant(_) => 0.0,
+        }
+    }
 }
 
 impl Serialize for AddedMassCoefficient {

@@ -115,8 +115,9 @@ pub struct RunResult {
 
 /// The model of a case, with the case's quadrature.
 pub fn model_of(case: &Case) -> PlaningModel {
-    PlaningModel::with_quadrature(
+    PlaningModel::of_hull(
         case.hull,
+        case.lines.clone(),
         case.water,
         case.speed_m_s,
         case.wave,
@@ -128,8 +129,9 @@ pub fn model_of(case: &Case) -> PlaningModel {
 
 /// The hull floating at rest: hydrostatic options, zero speed.
 pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
-    let rest = PlaningModel::with_quadrature(
+    let rest = PlaningModel::of_hull(
         case.hull,
+        case.lines.clone(),
         case.water,
         0.0,
         Wave::Calm,

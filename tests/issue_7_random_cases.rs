@@ -100,6 +100,9 @@ fn case_file(d: &Draw) -> CaseFile {
             mass_kg: Some(d.c_delta * water.density_kg_m3 * beam.powi(3)),
             displacement_m3: None,
             gyradius_m: d.gyradius_over_l * d.length_m,
+            offsets: None,
+            interpolation: None,
+            bow: None,
         },
         speed: SpeedSpec {
             v_over_sqrt_l: Some(d.v_over_sqrt_l),

@@ -11,7 +11,7 @@
 
 use super::friction::friction_drag_n;
 use super::mass_matrix::MassMatrix;
-use crate::hull::PrismaticHull;
+use crate::hull::{HullLines, PrismaticHull};
 use crate::integrate::OdeSystem;
 use crate::model::ModelOptions;
 use crate::strip::{
@@ -57,6 +57,9 @@ pub struct Evaluation {
 #[derive(Clone, Debug)]
 pub struct PlaningModel {
     pub hull: PrismaticHull,
+    /// The hull's lines: the prism (the seed's), Fridsma's bow or an offsets table. The
+    /// quadrature was built for them ([`Self::of_hull`]).
+    pub lines: HullLines,
     pub water: Water,
     /// Forward speed U0 (m/s).
     pub speed_m_s: f64,
@@ -91,9 +94,36 @@ impl PlaningModel {
 
     /// A model with the quadrature `choice`: the seed's uniform strips or the piecewise
     /// Gauss–Legendre rule that locates keel entry and chine wetting ([`GaussPieces`]), whose
-    /// crossing scan is set for `wave`.
+    /// crossing scan is set for `wave`. The hull is the prism.
     pub fn with_quadrature(
         hull: PrismaticHull,
+        water: Water,
+        speed_m_s: f64,
+        wave: Wave,
+        options: ModelOptions,
+        choice: QuadratureChoice,
+        ramp_s: f64,
+    ) -> Self {
+        Self::of_hull(
+            hull,
+            HullLines::Prism,
+            water,
+            speed_m_s,
+            wave,
+            options,
+            choice,
+            ramp_s,
+        )
+    }
+
+    /// A model of the hull with `lines` (MODEL.md, "Hull geometry from an offsets table"): every
+    /// station takes its own section; Gauss pieces also break at the lines' stations. With
+    /// [`HullLines::Prism`] the same as [`Self::with_quadrature`]. `hull.beam_m` is the transom
+    /// section's beam, which Garme's transom factor uses.
+    #[allow(clippy::too_many_arguments)]
+    pub fn of_hull(
+        hull: PrismaticHull,
+        lines: HullLines,
         water: Water,
         speed_m_s: f64,
         wave: Wave,
@@ -108,16 +138,11 @@ impl PlaningModel {
             speed_m_s,
             water.gravity_m_s2,
         );
-        let quadrature = Quadrature::build(
-            choice,
-            hull.transom_x_m(),
-            hull.bow_x_m(),
-            hull.chine_height_m(),
-            &transom,
-            scan_intervals(&hull, &wave),
-        );
+        let quadrature =
+            Quadrature::build_for(choice, &hull, &lines, &transom, scan_intervals(&hull, &wave));
         Self {
             hull,
+            lines,
             water,
             speed_m_s,
             wave,
@@ -156,7 +181,7 @@ impl PlaningModel {
     /// Evaluate the equations of motion at `(t, y)`.
     pub fn evaluate(&self, t_s: f64, y: &State) -> Evaluation {
         let inst = self.instant(t_s, y);
-        let ig = integrate(&inst, &self.hull, &self.quadrature);
+        let ig = integrate(&inst, &self.hull, &self.lines, &self.quadrature);
         self.solve(&inst, ig)
     }
 
@@ -165,7 +190,7 @@ impl PlaningModel {
     /// integrator's stages need, at about three quarters of the cost.
     pub fn accelerations(&self, t_s: f64, y: &State) -> [f64; 2] {
         let inst = self.instant(t_s, y);
-        let ig = integrate_for_motion(&inst, &self.hull, &self.quadrature);
+        let ig = integrate_for_motion(&inst, &self.hull, &self.lines, &self.quadrature);
         let e = self.solve(&inst, ig);
         [e.z_ddot_m_s2, e.theta_ddot_rad_s2]
     }
@@ -187,7 +212,7 @@ impl PlaningModel {
         };
         let r_z = self.weight_n() - ct * (ig.f_h_known_n + ig.f_cfd_n) - ig.f_b_n + friction_n * st;
         let r_theta = ig.m_h_known_n_m + ig.m_cfd_n_m + ig.m_b_n_m
-            - friction_n * self.hull.friction_lever_m();
+            - friction_n * self.lines.friction_lever_m(&self.hull);
         let mm = MassMatrix::new(
             self.hull.mass_kg,
             self.hull.pitch_inertia_kg_m2(),

@@ -3,10 +3,18 @@
 //! A hard-chine prismatic planing hull (MODEL.md, "Frames and state"): chine beam B, deadrise β,
 //! keel length L, transom at `x' = −LCG` and bow at `x' = L − LCG` in the body frame at G, keel a
 //! distance VCG below G, mass M and pitch inertia `I_yy = M k²`. The station geometry is reached
-//! only through [`SectionShape`], so a warped hull can later vary it along x'.
+//! only through [`SectionShape`]; [`HullLines`] says which section stands at each station: the
+//! prism, the prism with Fridsma's bow, or an offsets table of a warped hard-chine hull
+//! (MODEL.md, "Hull geometry from an offsets table"). [`PrismaticHull`] carries the principal
+//! particulars and mass properties; for a hull with lines its length is the table's and its
+//! beam and deadrise are the transom section's.
 
+mod lines;
+mod offsets;
 mod section;
 
+pub use lines::{HullLines, Interpolation, Offsets, OffsetsRow, fridsma_section};
+pub use offsets::{COLUMNS, MAX_DEADRISE_DEG, MAX_ROWS, OffsetsError, parse_offsets, read_offsets};
 pub use section::{SectionShape, Zone};
 
 use serde::Serialize;

@@ -1,10 +1,14 @@
 //! Cross-section geometry of a hard-chine section: the one type through which the strip code
-//! sees the hull's shape (prismatic now; a warped hull would return a different shape per
-//! station).
+//! sees the hull's shape at a station, prismatic or warped.
 //!
 //! MODEL.md, "One section": chine height `h_c = (B/2) tanβ`; wetted half-beam (no wave rise-up)
 //! `b = 0` for h ≤ 0, `b = h cotβ` while the chine is dry, `b = B/2` once `h ≥ h_c`; submerged
 //! area normal to the keel `A = h² cotβ` (chine dry), `A = h_c B/2 + B (h − h_c)` (chine wet).
+//!
+//! MODEL.md, "Hull geometry from an offsets table": a warped hull's section at ξ is the same V
+//! with its own chine half-beam `y_c(ξ)`, chine rise `h_c(ξ) = z_c − z_k` and deadrise
+//! `tanβ = h_c/y_c`, its keel point `z_k(ξ)` above the baseline, and the slopes of these along
+//! x' that the spatial derivative ∂m_a/∂x' needs (planform, profile and ∂C_m/∂x' terms).
 
 /// Where the section stands relative to the water: the seed's three zones (after Martin 1976).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -17,21 +21,33 @@ pub enum Zone {
     WetChine,
 }
 
-/// A hard-chine V section of chine beam B and deadrise β.
+/// A hard-chine V section: chine half-beam, deadrise and chine rise, with (for a warped hull)
+/// its keel height above the baseline and the slopes of its lines along x'. A prism's section
+/// has zero keel height and zero slopes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SectionShape {
-    /// Half the chine beam, B/2 (m).
+    /// Chine half-beam y_c (B/2 on a prism) (m).
     pub half_beam_m: f64,
-    /// Deadrise β (rad).
+    /// Local deadrise β (rad).
     pub deadrise_rad: f64,
     /// cot β.
     pub cot_deadrise: f64,
-    /// Chine height above the keel, h_c = (B/2) tanβ (m).
+    /// Chine height above the keel, h_c = y_c tanβ = z_c − z_k (m).
     pub chine_height_m: f64,
+    /// Keel height above the baseline z_k(ξ) (m): the keel point sits `VCG − z_k` below G.
+    pub keel_height_m: f64,
+    /// Profile slope dz_k/dx' (keel rocker and bow rise; dimensionless).
+    pub keel_slope: f64,
+    /// Planform slope dy_c/dx' (dimensionless).
+    pub half_beam_slope: f64,
+    /// d(cotβ)/dx' (1/m).
+    pub cot_deadrise_slope_1_m: f64,
+    /// dβ/dx' (rad/m), for ∂C_m/∂x'.
+    pub deadrise_slope_rad_m: f64,
 }
 
 impl SectionShape {
-    /// The section of chine beam `beam_m` and deadrise `deadrise_rad` (0 < β < π/2).
+    /// The section of chine beam `beam_m` and deadrise `deadrise_rad` (0 < β < π/2), a prism's.
     pub fn new(beam_m: f64, deadrise_rad: f64) -> Self {
         let half_beam_m = 0.5 * beam_m;
         Self {
@@ -39,6 +55,50 @@ impl SectionShape {
             deadrise_rad,
             cot_deadrise: 1.0 / deadrise_rad.tan(),
             chine_height_m: half_beam_m * deadrise_rad.tan(),
+            keel_height_m: 0.0,
+            keel_slope: 0.0,
+            half_beam_slope: 0.0,
+            cot_deadrise_slope_1_m: 0.0,
+            deadrise_slope_rad_m: 0.0,
+        }
+    }
+
+    /// The section of a warped hull from its three lines at one station (MODEL.md): keel height
+    /// `z_k`, chine half-beam `y_c` and chine rise `h_c = z_c − z_k`, with their slopes along
+    /// x'. Local deadrise `β = atan2(h_c, y_c)`, `cotβ = y_c/h_c` (0 where the section has no
+    /// rise: such a section's chine is wet as soon as its keel is, so cotβ is never used), and
+    /// by the quotient rule `d(cotβ)/dx' = (y_c' h_c − y_c h_c')/h_c²`,
+    /// `dβ/dx' = (y_c h_c' − h_c y_c')/(y_c² + h_c²)`.
+    pub fn from_lines(
+        keel_height_m: f64,
+        half_beam_m: f64,
+        chine_rise_m: f64,
+        keel_slope: f64,
+        half_beam_slope: f64,
+        chine_rise_slope: f64,
+    ) -> Self {
+        let (y, h, dy, dh) = (half_beam_m, chine_rise_m, half_beam_slope, chine_rise_slope);
+        let (cot, dcot) = if h > 0.0 {
+            (y / h, (dy * h - y * dh) / (h * h))
+        } else {
+            (0.0, 0.0)
+        };
+        let r2 = y * y + h * h;
+        let dbeta = if r2 > 0.0 {
+            (y * dh - h * dy) / r2
+        } else {
+            0.0
+        };
+        Self {
+            half_beam_m: y,
+            deadrise_rad: h.atan2(y),
+            cot_deadrise: cot,
+            chine_height_m: h,
+            keel_height_m,
+            keel_slope,
+            half_beam_slope: dy,
+            cot_deadrise_slope_1_m: dcot,
+            deadrise_slope_rad_m: dbeta,
         }
     }
 
@@ -72,6 +132,26 @@ impl SectionShape {
                     + 2.0 * self.half_beam_m * (h_m - self.chine_height_m)
             }
         }
+    }
+
+    /// `∂b/∂x'` at immersion h with immersion slope `dh_dx` (MODEL.md): `cotβ ∂h/∂x' +
+    /// h ∂(cotβ)/∂x'` while the chine is dry, `dy_c/dx'` once it is wet, 0 where the keel is dry.
+    pub fn half_beam_wetted_slope(&self, h_m: f64, dh_dx: f64) -> f64 {
+        match self.zone(h_m) {
+            Zone::DryKeel => 0.0,
+            Zone::DryChine => dh_dx * self.cot_deadrise + h_m * self.cot_deadrise_slope_1_m,
+            Zone::WetChine => self.half_beam_slope,
+        }
+    }
+
+    /// True for a prism's section (no keel height, no slopes): the seed's formulas apply as
+    /// written.
+    pub fn is_prismatic(&self) -> bool {
+        self.keel_height_m == 0.0
+            && self.keel_slope == 0.0
+            && self.half_beam_slope == 0.0
+            && self.cot_deadrise_slope_1_m == 0.0
+            && self.deadrise_slope_rad_m == 0.0
     }
 }
 
@@ -114,5 +194,31 @@ mod tests {
         assert_eq!(s.area_m2(-0.01), 0.0);
         assert_eq!(s.half_beam_wetted_m(0.0), 0.0);
         assert_eq!(s.zone(0.0), Zone::DryKeel);
+    }
+
+    #[test]
+    fn section_from_lines_of_a_prism_is_the_prism() {
+        // y_c = B/2, h_c = (B/2) tanβ, no slopes: the same deadrise, cot and chine height.
+        let (b, beta) = (0.23, 20f64.to_radians());
+        let p = SectionShape::new(b, beta);
+        let l = SectionShape::from_lines(0.0, 0.5 * b, p.chine_height_m, 0.0, 0.0, 0.0);
+        assert!((l.deadrise_rad - beta).abs() < ROUND_OFF);
+        assert!((l.cot_deadrise - p.cot_deadrise).abs() < ROUND_OFF);
+        assert!(l.is_prismatic() && p.is_prismatic());
+    }
+
+    #[test]
+    fn deadrise_slopes_are_the_derivatives_of_the_lines_ratio() {
+        // y_c(x) = 0.1 − 0.02 x, h_c(x) = 0.03 + 0.01 x: central differences of cotβ = y_c/h_c
+        // and β = atan(h_c/y_c) agree with the quotient-rule slopes to O(δ²) ≈ 1e-10.
+        let at = |x: f64| {
+            SectionShape::from_lines(0.0, 0.1 - 0.02 * x, 0.03 + 0.01 * x, 0.0, -0.02, 0.01)
+        };
+        let (x, dx) = (0.4, 1e-5);
+        let s = at(x);
+        let dcot = (at(x + dx).cot_deadrise - at(x - dx).cot_deadrise) / (2.0 * dx);
+        let dbeta = (at(x + dx).deadrise_rad - at(x - dx).deadrise_rad) / (2.0 * dx);
+        assert!((dcot - s.cot_deadrise_slope_1_m).abs() < 1e-8, "{dcot}");
+        assert!((dbeta - s.deadrise_slope_rad_m).abs() < 1e-8, "{dbeta}");
     }
 }

@@ -3,7 +3,7 @@
 //! and V/√L exist only here, at the edge; the resolved [`Case`] is SI with radians.
 
 use crate::equilibrium::PorpoisingSettings;
-use crate::hull::PrismaticHull;
+use crate::hull::{HullLines, Interpolation, OffsetsError, PrismaticHull, read_offsets};
 use crate::integrate::{AdaptiveSettings, Scheme};
 use crate::model::{AddedMassCoefficient, ModelOptions};
 use crate::simulate::Stepping;
@@ -50,6 +50,8 @@ pub enum CaseError {
     },
     #[error("unknown preset \"{name}\": allowed {allowed}")]
     UnknownPreset { name: String, allowed: String },
+    #[error(transparent)]
+    Offsets(#[from] OffsetsError),
 }
 
 impl CaseError {
@@ -62,21 +64,65 @@ impl CaseError {
     }
 }
 
-/// `[hull]`: give exactly one of `mass_kg` and `displacement_m3`.
+/// `[hull]`: give exactly one of `mass_kg` and `displacement_m3`. With `offsets` the length,
+/// beam and deadrise come from the table (its stem, its transom section) and may be left out;
+/// given too, they must agree with it. In memory a left-out length, beam or deadrise is the NaN of [`not_given`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HullSpec {
+    #[serde(default = "not_given", skip_serializing_if = "is_not_given")]
     pub length_m: f64,
+    #[serde(default = "not_given", skip_serializing_if = "is_not_given")]
     pub beam_m: f64,
+    #[serde(default = "not_given", skip_serializing_if = "is_not_given")]
     pub deadrise_deg: f64,
     pub lcg_from_transom_m: f64,
+    /// Height of G above the keel; on a hull with offsets, above the baseline.
     pub vcg_m: f64,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mass_kg: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub displacement_m3: Option<f64>,
     pub gyradius_m: f64,
+    /// An offsets table (CSV, path relative to the case file): a warped hard-chine hull.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub offsets: Option<PathBuf>,
+    /// `"pchip"` (default) or `"linear"` between the offsets' stations (offsets only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interpolation: Option<Interpolation>,
+    /// `"prism"` (default) or `"fridsma"`: Fridsma's bow one beam long on the prism.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bow: Option<BowKind>,
 }
+
+/// `[hull] bow`: the bow of a prismatic hull.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BowKind {
+    /// Prismatic to the stem, as the seed. Default.
+    #[default]
+    Prism,
+    /// Fridsma's (1969) bow one beam long (MODEL.md's closed form).
+    Fridsma,
+}
+
+/// An absent `[hull]` length, beam or deadrise: a NaN with its own payload, so that a value a
+/// case file writes as `nan` is still reported as the bad value it is.
+pub fn not_given() -> f64 {
+    f64::from_bits(NOT_GIVEN_BITS)
+}
+
+const NOT_GIVEN_BITS: u64 = 0x7ff8_0000_6e67_0001;
+
+/// True for the marker of an absent key ([`not_given`]).
+pub fn is_not_given(v: &f64) -> bool {
+    v.to_bits() == NOT_GIVEN_BITS
+}
+
+/// Relative agreement asked of a length or beam given beside an offsets table.
+pub const OFFSETS_AGREE_REL: f64 = 1e-3;
+/// Agreement asked of a deadrise given beside an offsets table (deg).
+pub const OFFSETS_AGREE_DEG: f64 = 0.1;
 
 /// `[speed]`: exactly one of the three.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -277,6 +323,8 @@ impl Numerics {
 pub struct Case {
     pub name: String,
     pub hull: PrismaticHull,
+    /// The hull's lines (the prism unless `[hull] offsets` or `bow` say otherwise).
+    pub lines: HullLines,
     pub speed_m_s: f64,
     pub water: Water,
     pub wave: Wave,
@@ -306,12 +354,20 @@ impl CaseFile {
         Self::parse(&text, path)
     }
 
-    /// Parse case-file text; `path` names it in errors.
+    /// Parse case-file text; `path` names it in errors, and a relative `[hull] offsets` path
+    /// is taken relative to its directory.
     pub fn parse(text: &str, path: &Path) -> Result<Self, CaseError> {
-        toml::from_str(text).map_err(|e| CaseError::Parse {
+        let mut f: Self = toml::from_str(text).map_err(|e| CaseError::Parse {
             path: path.to_owned(),
             message: printable(&e.to_string()),
-        })
+        })?;
+        if let Some(o) = &f.hull.offsets
+            && o.is_relative()
+        {
+            let dir = path.parent().unwrap_or(Path::new(""));
+            f.hull.offsets = Some(dir.join(o));
+        }
+        Ok(f)
     }
 
     /// The case file as TOML text.
@@ -329,7 +385,13 @@ impl CaseFile {
         positive("water.kinematic_viscosity_m2_s", w.kinematic_viscosity_m2_s)?;
         positive("water.gravity_m_s2", w.gravity_m_s2)?;
 
-        let h = &self.hull;
+        let (lines, geometry) = self.hull.lines()?;
+        let h = &HullSpec {
+            length_m: geometry[0],
+            beam_m: geometry[1],
+            deadrise_deg: geometry[2],
+            ..self.hull.clone()
+        };
         positive("hull.length_m", h.length_m)?;
         positive("hull.beam_m", h.beam_m)?;
         if !(h.deadrise_deg > 0.0 && h.deadrise_deg < 60.0) {
@@ -619,6 +681,7 @@ impl CaseFile {
         Ok(Case {
             name: self.name.clone().unwrap_or_else(|| "case".to_owned()),
             hull,
+            lines,
             speed_m_s,
             water: *w,
             wave,
@@ -638,6 +701,93 @@ impl CaseFile {
             },
             model: *m,
         })
+    }
+}
+
+impl HullSpec {
+    /// The lines these keys describe, with the length, beam and deadrise (deg) to use: the
+    /// keys' own for a prism or Fridsma's bow; the table's (stem; transom section) for offsets,
+    /// checked against any given beside it. Reads the offsets file.
+    pub fn lines(&self) -> Result<(HullLines, [f64; 3]), CaseError> {
+        let given = [self.length_m, self.beam_m, self.deadrise_deg];
+        let Some(path) = &self.offsets else {
+            if self.interpolation.is_some() {
+                return Err(CaseError::invalid(
+                    "hull.interpolation",
+                    "given without hull.offsets",
+                    "only with an offsets table",
+                ));
+            }
+            for (field, v) in ["hull.length_m", "hull.beam_m", "hull.deadrise_deg"]
+                .iter()
+                .zip(given)
+            {
+                if is_not_given(&v) {
+                    return Err(CaseError::invalid(
+                        field,
+                        "missing",
+                        "a finite number > 0 (or give hull.offsets)",
+                    ));
+                }
+            }
+            let lines = match self.bow.unwrap_or_default() {
+                BowKind::Prism => HullLines::Prism,
+                BowKind::Fridsma => HullLines::FridsmaBow,
+            };
+            return Ok((lines, given));
+        };
+        if let Some(bow) = self.bow {
+            return Err(CaseError::invalid(
+                "hull.bow",
+                format!("\"{}\" given with hull.offsets", bow_name(bow)),
+                "one of the two: the offsets table draws its own bow",
+            ));
+        }
+        let o = read_offsets(path, self.interpolation.unwrap_or_default())?;
+        let transom = o.section_at_xi(0.0);
+        let table = [
+            o.length_m(),
+            2.0 * transom.half_beam_m,
+            transom.deadrise_rad.to_degrees(),
+        ];
+        for (i, (field, what)) in [
+            ("hull.length_m", "the stem's x_from_transom_m"),
+            ("hull.beam_m", "twice the transom's chine_half_beam_m"),
+            ("hull.deadrise_deg", "the transom section's deadrise"),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let (g, t) = (given[i], table[i]);
+            let agrees = if i == 2 {
+                (g - t).abs() <= OFFSETS_AGREE_DEG
+            } else {
+                (g - t).abs() <= OFFSETS_AGREE_REL * t
+            };
+            if !is_not_given(&g) && !agrees {
+                let tol = if i == 2 {
+                    format!("{OFFSETS_AGREE_DEG}°")
+                } else {
+                    format!("{} %", OFFSETS_AGREE_REL * 100.0)
+                };
+                return Err(CaseError::invalid(
+                    field,
+                    g,
+                    format!(
+                        "left out with hull.offsets, or within {tol} of {what} in {} ({t:.6})",
+                        path.display()
+                    ),
+                ));
+            }
+        }
+        Ok((HullLines::Offsets(std::sync::Arc::new(o)), table))
+    }
+}
+
+fn bow_name(b: BowKind) -> &'static str {
+    match b {
+        BowKind::Prism => "prism",
+        BowKind::Fridsma => "fridsma",
     }
 }
 

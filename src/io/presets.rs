@@ -16,9 +16,13 @@
 //!   displaced volume is ∇ = 0.608 B³ = 0.608 × 0.2286³ = 0.0072633 m³; with the default fresh
 //!   water (999.1 kg/m³) the mass is 7.2567 kg, matching S1's "7.26 kg". The volume, not the
 //!   mass, is stored, so C_Δ stays 0.608 whatever density a case sets;
-//! - speeds V/√L 4 (A) and 6 (B), Fridsma's test speeds (S1, S3).
+//! - speeds V/√L 4 (A) and 6 (B), Fridsma's test speeds (S1, S3);
+//! - Fridsma's bow (`[hull] bow = "fridsma"`, MODEL.md "Fridsma's bow"): his models were
+//!   prismatic aft of a bow one beam long, so these presets, which describe the models as
+//!   tested, carry it. The seed's Table 1 presets stay prismatic to the stem, as the seed
+//!   simulated them.
 
-use super::case::{CaseError, CaseFile, HullSpec, NumericsSpec, SpeedSpec, WaveKind, WaveSpec};
+use super::case::{BowKind, CaseError, CaseFile, HullSpec, NumericsSpec, SpeedSpec, WaveKind, WaveSpec};
 use crate::model::ModelOptions;
 use crate::water::Water;
 
@@ -139,6 +143,10 @@ fn r1275_preset(row: &R1275Row) -> CaseFile {
             mass_kg: None,
             displacement_m3: Some(R1275_LOAD_COEFFICIENT * b * b * b),
             gyradius_m: row.gyradius_over_l * l,
+            offsets: None,
+            interpolation: None,
+            // His models as tested: prismatic aft of a bow one beam long (MODEL.md).
+            bow: Some(BowKind::Fridsma),
         },
         speed: SpeedSpec {
             v_over_sqrt_l: Some(row.v_over_sqrt_l),
@@ -174,6 +182,10 @@ pub fn preset(name: &str) -> Result<CaseFile, CaseError> {
             mass_kg: None,
             displacement_m3: Some(0.0074),
             gyradius_m: row.gyradius_m,
+            offsets: None,
+            interpolation: None,
+            // Prismatic to the stem, as the seed simulated them.
+            bow: None,
         },
         speed: SpeedSpec {
             v_over_sqrt_l: Some(row.v_over_sqrt_l),

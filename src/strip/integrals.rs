@@ -5,7 +5,7 @@
 use super::quadrature::Quadrature;
 use super::section::{Instant, SectionForces, section_forces};
 use super::simd::integrate_uniform;
-use crate::hull::PrismaticHull;
+use crate::hull::{HullLines, PrismaticHull};
 use serde::Serialize;
 
 /// Integrals over the wetted length at one instant. Names follow the seed's Appendix A; every
@@ -114,11 +114,16 @@ impl ForceIntegrals {
 /// the vectorised kernel (`kernel.rs`, the same formulas in structure-of-arrays form); any
 /// other rule visits its nodes one at a time through [`integrate_by_node`].
 #[inline]
-pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> ForceIntegrals {
+pub fn integrate(
+    inst: &Instant,
+    hull: &PrismaticHull,
+    lines: &HullLines,
+    quad: &Quadrature,
+) -> ForceIntegrals {
     if let Quadrature::Uniform(strips) = quad {
         return integrate_uniform::<true>(inst, hull, strips);
     }
-    integrate_by_node(inst, hull, quad)
+    integrate_by_node(inst, hull, lines, quad)
 }
 
 /// The integrals the equations of motion need, bit for bit as [`integrate`] gives them: C_A,
@@ -130,52 +135,82 @@ pub fn integrate(inst: &Instant, hull: &PrismaticHull, quad: &Quadrature) -> For
 pub fn integrate_for_motion(
     inst: &Instant,
     hull: &PrismaticHull,
+    lines: &HullLines,
     quad: &Quadrature,
 ) -> ForceIntegrals {
     if let Quadrature::Uniform(strips) = quad {
         return integrate_uniform::<false>(inst, hull, strips);
     }
-    integrate_by_node(inst, hull, quad)
+    integrate_by_node(inst, hull, lines, quad)
 }
 
 /// The integrals node by node: [`section_forces`] at each node of `quad`, summed by
-/// [`ForceIntegrals::add`]. The plain statement of what [`integrate`] computes.
+/// [`ForceIntegrals::add`]. The plain statement of what [`integrate`] computes. On a hull with
+/// lines every node takes its own section (and the wetted area its own cosβ).
 pub fn integrate_by_node(
     inst: &Instant,
     hull: &PrismaticHull,
+    lines: &HullLines,
     quad: &Quadrature,
 ) -> ForceIntegrals {
     let mut acc = ForceIntegrals::default();
-    let shape = hull.section_at(0.0);
-    let cos_deadrise = hull.deadrise_rad.cos();
     let on_buoyancy = inst.options.transom_on_buoyancy;
-    quad.for_each_node(
-        |x| inst.immersion_at(x),
+    if lines.is_prism() {
+        let shape = hull.section_at(0.0);
+        let cos_deadrise = hull.deadrise_rad.cos();
+        quad.for_each_node(
+            |x| inst.immersion_at(x),
+            |x, w, c_tr| {
+                let s = section_forces(inst, &shape, x);
+                acc.add(
+                    &s,
+                    w,
+                    c_tr,
+                    if on_buoyancy { c_tr } else { 1.0 },
+                    cos_deadrise,
+                );
+            },
+        );
+        return acc;
+    }
+    quad.for_each_node_levels(
+        |x| levels(inst, hull, lines, x),
         |x, w, c_tr| {
+            let shape = lines.section(hull, x);
             let s = section_forces(inst, &shape, x);
             acc.add(
                 &s,
                 w,
                 c_tr,
                 if on_buoyancy { c_tr } else { 1.0 },
-                cos_deadrise,
+                shape.deadrise_rad.cos(),
             );
         },
     );
     acc
 }
 
+/// The immersion h and the local chine height h_c at station x' of a hull with lines.
+#[inline]
+fn levels(inst: &Instant, hull: &PrismaticHull, lines: &HullLines, x_m: f64) -> (f64, f64) {
+    let shape = lines.section(hull, x_m);
+    (
+        inst.immersion_of(x_m, shape.keel_height_m),
+        shape.chine_height_m,
+    )
+}
+
 /// Every node's section forces with its weight and C_tr, for sectional distributions.
 pub fn distribution(
     inst: &Instant,
     hull: &PrismaticHull,
+    lines: &HullLines,
     quad: &Quadrature,
 ) -> Vec<(SectionForces, f64, f64)> {
     let mut out = Vec::with_capacity(quad.nodes());
-    let shape = hull.section_at(0.0);
-    quad.for_each_node(
-        |x| inst.immersion_at(x),
-        |x, w, c_tr| out.push((section_forces(inst, &shape, x), w, c_tr)),
+    quad.for_each_node_levels(
+        |x| levels(inst, hull, lines, x),
+        |x, w, c_tr| out.push((section_forces(inst, &lines.section(hull, x), x), w, c_tr)),
     );
     out
 }

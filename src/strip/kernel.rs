@@ -24,15 +24,23 @@
 //!   use (C_A, C_D, C_N, the known forces and moments, the wetted area and length), for an
 //!   integrator's stages; `body::<true>` sums all of C_A … C_R for diagnostics. The shared sums
 //!   are computed identically, so the accelerations agree bit for bit.
+//! - **Warped hulls.** On a hull with lines (`UniformStrips::station_lines`) every station
+//!   takes its own section from arrays tabulated once per run (`StationLines`): keel height,
+//!   chine half-beam and rise, cotβ, β, cosβ and their slopes (MODEL.md, "Hull geometry from an
+//!   offsets table"). The keel point then sits `z'_k = VCG − z_k` below G, so the wave phase at
+//!   `x_k` differs from the straight keel's by `δ = −k z_k sinθ`: the rotated phase is turned
+//!   by δ through its Taylor series (to δ⁷ and δ⁸, error below 1e-17 for |δ| ≤
+//!   [`SMALL_ANGLE`]), exactly by `sin_cos` in the rare lane beyond. C_m varies by station
+//!   (`C_m = (p0 + p1 β)²` covers Payne's and a constant) and multiplies per station.
 //! - **Instruction sets.** `simd.rs` compiles [`body`] for the baseline, AVX2 and AVX-512F and
 //!   picks one at run time; no fused multiply–add is used, so every path gives bit-identical
 //!   results.
 
 use super::integrals::ForceIntegrals;
-use super::quadrature::UniformStrips;
+use super::quadrature::{StationLines, UniformStrips};
 use super::section::Instant;
 use crate::hull::PrismaticHull;
-use crate::model::{CrossflowSign, Immersion};
+use crate::model::{AddedMassCoefficient, CrossflowSign, Immersion};
 use crate::waves::Wave;
 use std::f64::consts::PI;
 
@@ -41,6 +49,8 @@ const LANES: usize = 8;
 const _: () = assert!(LANES == 8, "the chunk rotation doubles three times");
 /// Stations between exact `sin_cos` anchors of the wave phase.
 const ANCHOR_STATIONS: usize = 1024;
+/// Largest phase correction |δ| (rad) turned by its Taylor series on a warped hull.
+const SMALL_ANGLE: f64 = 0.05;
 
 type V = [f64; LANES];
 
@@ -162,12 +172,19 @@ struct Consts {
     /// Wave factors: `ζ = a1 c`, `ζ_x = a2 s`, `ζ_t = a3 s + a4 c`, `w_w = a5 s`,
     /// `∂w_w/∂x = a6 c`, `∂w_w/∂t = a7 c + a8 s` with `(s, c)` of the phase `k x_k + ω t`.
     a: [f64; 8],
-    /// Wavenumber k (rad/m), for the optional depth decay `e^{−k d}`.
+    /// Wavenumber k (rad/m), for the optional depth decay `e^{−k d}` and the warped hull's
+    /// phase correction.
     k: f64,
+    /// Warped hull: `∂h/∂x' = ihx ∂d/∂x'` (the immersion rule), `C_m = (p0 + p1 β)²`, and the
+    /// phase correction per metre of keel height, `δ = −k sinθ z_k = dk z_k`.
+    ihx: f64,
+    p0: f64,
+    p1: f64,
+    dk: f64,
 }
 
 impl Consts {
-    fn new(inst: &Instant, hull: &PrismaticHull) -> Self {
+    fn new(inst: &Instant, hull: &PrismaticHull, warped: bool) -> Self {
         let o = inst.options;
         let (st, ct, td) = (inst.sin_theta, inst.cos_theta, inst.theta_dot_rad_s);
         let shape = hull.section_at(0.0);
@@ -203,7 +220,17 @@ impl Consts {
             }
         };
         let (hc, half_beam) = (shape.chine_height_m, shape.half_beam_m);
-        let cos_deadrise = shape.deadrise_rad.cos();
+        // A warped hull's C_m, cosβ multiply per station: the constant factors leave them out.
+        let (cm, cos_deadrise) = if warped {
+            (1.0, 1.0)
+        } else {
+            (cm, shape.deadrise_rad.cos())
+        };
+        let (p0, p1) = match (o.hydrodynamic, o.added_mass_coefficient) {
+            (false, _) => (0.0, 0.0),
+            (true, AddedMassCoefficient::Payne) => (1.0, -1.0 / PI),
+            (true, AddedMassCoefficient::Constant(c)) => (c.sqrt(), 0.0),
+        };
         let beam = 2.0 * half_beam;
         Self {
             st,
@@ -236,6 +263,13 @@ impl Consts {
             transom_on_buoyancy: o.transom_on_buoyancy,
             a,
             k,
+            ihx: match o.immersion {
+                Immersion::Normal => 1.0 / ct,
+                Immersion::Cos => ct,
+            },
+            p0,
+            p1,
+            dk: -k * st,
         }
     }
 }
@@ -247,11 +281,15 @@ pub(super) fn body<const ALL: bool>(
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
-    let k = Consts::new(inst, hull);
-    match (inst.wave, inst.options.orbital_depth_decay) {
-        (Wave::Calm, _) => stations::<false, false, ALL>(inst, &k, strips),
-        (Wave::Regular(_), false) => stations::<true, false, ALL>(inst, &k, strips),
-        (Wave::Regular(_), true) => stations::<true, true, ALL>(inst, &k, strips),
+    let lines = strips.station_lines();
+    let k = Consts::new(inst, hull, lines.is_some());
+    match (inst.wave, inst.options.orbital_depth_decay, lines) {
+        (Wave::Calm, _, None) => stations::<false, false, ALL, false>(inst, &k, strips),
+        (Wave::Regular(_), false, None) => stations::<true, false, ALL, false>(inst, &k, strips),
+        (Wave::Regular(_), true, None) => stations::<true, true, ALL, false>(inst, &k, strips),
+        (Wave::Calm, _, Some(_)) => stations::<false, false, ALL, true>(inst, &k, strips),
+        (Wave::Regular(_), false, Some(_)) => stations::<true, false, ALL, true>(inst, &k, strips),
+        (Wave::Regular(_), true, Some(_)) => stations::<true, true, ALL, true>(inst, &k, strips),
     }
 }
 
@@ -314,8 +352,73 @@ impl Phase {
     }
 }
 
+/// One chunk of a warped hull's sections (see [`StationLines`]).
+#[derive(Clone, Copy)]
+struct ChunkLines {
+    zk: V,
+    zs: V,
+    yc: V,
+    ys: V,
+    hc: V,
+    cot: V,
+    dcot: V,
+    beta: V,
+    dbeta: V,
+    cosb: V,
+}
+
+impl ChunkLines {
+    const PRISM: ChunkLines = ChunkLines {
+        zk: [0.0; LANES],
+        zs: [0.0; LANES],
+        yc: [0.0; LANES],
+        ys: [0.0; LANES],
+        hc: [0.0; LANES],
+        cot: [0.0; LANES],
+        dcot: [0.0; LANES],
+        beta: [0.0; LANES],
+        dbeta: [0.0; LANES],
+        cosb: [1.0; LANES],
+    };
+
+    /// Stations `j0 .. j0 + LANES` (past the end: the last station, masked out by the caller).
+    #[inline(always)]
+    fn at(g: &StationLines, j0: usize) -> Self {
+        let n = g.half_beam_m.len();
+        let pick = |v: &[f64]| -> V {
+            if j0 + LANES <= n {
+                v[j0..j0 + LANES].try_into().expect("chunk of LANES")
+            } else {
+                std::array::from_fn(|l| v[(j0 + l).min(n - 1)])
+            }
+        };
+        ChunkLines {
+            zk: pick(&g.keel_height_m),
+            zs: pick(&g.keel_slope),
+            yc: pick(&g.half_beam_m),
+            ys: pick(&g.half_beam_slope),
+            hc: pick(&g.chine_height_m),
+            cot: pick(&g.cot_deadrise),
+            dcot: pick(&g.cot_deadrise_slope_1_m),
+            beta: pick(&g.deadrise_rad),
+            dbeta: pick(&g.deadrise_slope_rad_m),
+            cosb: pick(&g.cos_deadrise),
+        }
+    }
+}
+
+/// `(sin δ, cos δ)` by Taylor series through δ⁷ and δ⁸, for |δ| ≤ [`SMALL_ANGLE`] (the first
+/// terms left out, δ⁹/9! and δ¹⁰/10!, are below 1e-17 there).
 #[inline(always)]
-fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
+fn small_sin_cos(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let s = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))));
+    let c = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
+    (s, c)
+}
+
+#[inline(always)]
+fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WARPED: bool>(
     inst: &Instant,
     k: &Consts,
     strips: &UniformStrips,
@@ -346,7 +449,11 @@ fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         }
         let x: &V = xs[j0..j0 + LANES].try_into().expect("chunk of LANES");
         let c: &V = ctr[j0..j0 + LANES].try_into().expect("chunk of LANES");
-        chunk_sums::<REGULAR, DECAY, ALL>(k, x, c, w, &[true; LANES], &phase, sums);
+        let g = match strips.station_lines() {
+            Some(g) if WARPED => ChunkLines::at(g, j0),
+            _ => ChunkLines::PRISM,
+        };
+        chunk_sums::<REGULAR, DECAY, ALL, WARPED>(k, x, c, w, &[true; LANES], &phase, &g, sums);
     }
     let rest = n - full * LANES;
     if rest > 0 {
@@ -361,33 +468,66 @@ fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
             c[l] = ctr[j0 + l];
             valid[l] = true;
         }
-        chunk_sums::<REGULAR, DECAY, ALL>(k, &x, &c, w, &valid, &phase, sums);
+        let g = match strips.station_lines() {
+            Some(g) if WARPED => ChunkLines::at(g, j0),
+            _ => ChunkLines::PRISM,
+        };
+        chunk_sums::<REGULAR, DECAY, ALL, WARPED>(k, &x, &c, w, &valid, &phase, &g, sums);
     }
     sums.finish::<ALL>(k)
 }
 
 /// One chunk's contributions (MODEL.md's section formulas, lane by lane).
 #[inline(always)]
-fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
+#[allow(clippy::too_many_arguments)]
+fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WARPED: bool>(
     k: &Consts,
     x: &V,
     c_tr: &V,
     w: f64,
     valid: &[bool; LANES],
     phase: &Phase,
+    g: &ChunkLines,
     sums: &mut Sums,
 ) {
+    // The wave phase at each keel point: the straight keel's, turned by δ = −k z_k sinθ on a
+    // warped hull.
+    let (mut ph_s, mut ph_c) = (phase.s, phase.c);
+    if REGULAR && WARPED {
+        let mut big = false;
+        for l in 0..LANES {
+            let delta = k.dk * g.zk[l];
+            big |= delta.abs() > SMALL_ANGLE;
+            let (sd, cd) = small_sin_cos(delta);
+            (ph_s[l], ph_c[l]) = (
+                phase.s[l] * cd + phase.c[l] * sd,
+                phase.c[l] * cd - phase.s[l] * sd,
+            );
+        }
+        if big {
+            for l in 0..LANES {
+                let delta = k.dk * g.zk[l];
+                if delta.abs() > SMALL_ANGLE {
+                    let (sd, cd) = delta.sin_cos();
+                    (ph_s[l], ph_c[l]) = (
+                        phase.s[l] * cd + phase.c[l] * sd,
+                        phase.c[l] * cd - phase.s[l] * sd,
+                    );
+                }
+            }
+        }
+    }
     // Keel depth below the local surface d = z_k + ζ and immersion h.
     let mut d = [0.0; LANES];
     let mut h = [0.0; LANES];
     let mut any_wet = false;
     for l in 0..LANES {
-        let zk = k.zk0 - x[l] * k.st;
-        d[l] = if REGULAR {
-            zk + k.a[0] * phase.c[l]
+        let zk = if WARPED {
+            k.zk0 - x[l] * k.st - g.zk[l] * k.ct
         } else {
-            zk
+            k.zk0 - x[l] * k.st
         };
+        d[l] = if REGULAR { zk + k.a[0] * ph_c[l] } else { zk };
         h[l] = d[l] * k.ih;
         any_wet |= valid[l] & (h[l] > 0.0);
     }
@@ -406,9 +546,10 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         let h = h[l];
         let d = d[l];
         let wet = valid[l] & (h > 0.0);
-        let chine_dry = h < k.hc;
+        let hc = if WARPED { g.hc[l] } else { k.hc };
+        let chine_dry = h < hc;
         // Wave kinematics at x_k (zero in calm water).
-        let (sn, cs) = (phase.s[l], phase.c[l]);
+        let (sn, cs) = (ph_s[l], ph_c[l]);
         let (zeta_x, zeta_t, ww0, ww_x, ww_t) = if REGULAR {
             (
                 k.a[1] * sn,
@@ -420,7 +561,11 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         } else {
             (0.0, 0.0, 0.0, 0.0, 0.0)
         };
-        let x_dot = k.xd0 - x * k.tds;
+        let x_dot = if WARPED {
+            k.xd0 - x * k.tds - g.zk[l] * k.tdc
+        } else {
+            k.xd0 - x * k.tds
+        };
         // Orbital velocity w_w, its felt rate ẇ_w and its slope ∂w_w/∂x'.
         let (ww, ww_dot, ww_slope) = if DECAY {
             let e = decay[l];
@@ -428,26 +573,56 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         } else {
             (ww0, ww_t + x_dot * ww_x, k.ct * ww_x)
         };
-        // ḋ, ḣ and ∂h/∂x'.
-        let d_dot = k.dd0 - x * k.tdc + zeta_t + zeta_x * x_dot;
-        let h_dot = d_dot * k.ih + d * k.hd;
-        let dh_dx = k.g0 + zeta_x * k.g1;
-        // Wetted half-beam b and area A (the three zones), ḃ and ∂b/∂x' (chine dry only).
-        let b = if chine_dry { h * k.cot } else { k.half_beam };
-        let area = if chine_dry {
-            h * h * k.cot
+        // ḋ, ḣ and ∂h/∂x' (on a warped hull the keel point z'_k = VCG − z_k below G, and
+        // `∂d/∂x' = −sinθ − z_k' cosθ + ζ_x (cosθ − z_k' sinθ)`).
+        let (b, area, m_a, m_a_dot, m_a_slope, h_dot);
+        if WARPED {
+            let (zk, zs) = (g.zk[l], g.zs[l]);
+            let d_dot = k.dd0 - x * k.tdc + zk * k.tds + zeta_t + zeta_x * x_dot;
+            h_dot = d_dot * k.ih + d * k.hd;
+            let dh_dx = ((-k.st - zs * k.ct) + zeta_x * (k.ct - zs * k.st)) * k.ihx;
+            let (yc, cot) = (g.yc[l], g.cot[l]);
+            b = if chine_dry { h * cot } else { yc };
+            area = if chine_dry {
+                h * h * cot
+            } else {
+                hc * yc + 2.0 * yc * (h - hc)
+            };
+            // 2ḃ and 2∂b/∂x' (planform and profile terms, MODEL.md).
+            let (b_dot2, b_slope2) = if chine_dry {
+                (2.0 * h_dot * cot, 2.0 * (dh_dx * cot + h * g.dcot[l]))
+            } else {
+                (0.0, 2.0 * g.ys[l])
+            };
+            // C_m = (p0 + p1 β)² and ∂C_m/∂x' = 2 (p0 + p1 β) p1 ∂β/∂x' per station; m_a,
+            // ṁ_a, ∂m_a/∂x' (+ ∂C_m/∂x' b²) over k1 = (π/2) ρ.
+            let r = k.p0 + k.p1 * g.beta[l];
+            let cm = r * r;
+            let cm_slope = 2.0 * r * k.p1 * g.dbeta[l];
+            m_a = cm * (b * b);
+            m_a_dot = cm * (b * b_dot2);
+            m_a_slope = cm * (b * b_slope2) + cm_slope * (b * b);
         } else {
-            k.ar0 + k.beam * h
-        };
-        let (b_dot2, b_slope2) = if chine_dry {
-            (h_dot * k.cot2, dh_dx * k.cot2)
-        } else {
-            (0.0, 0.0)
-        };
-        // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x', all over k1.
-        let m_a = b * b;
-        let m_a_dot = b * b_dot2;
-        let m_a_slope = b * b_slope2;
+            let d_dot = k.dd0 - x * k.tdc + zeta_t + zeta_x * x_dot;
+            h_dot = d_dot * k.ih + d * k.hd;
+            let dh_dx = k.g0 + zeta_x * k.g1;
+            // Wetted half-beam b and area A (the three zones), ḃ and ∂b/∂x' (chine dry only).
+            b = if chine_dry { h * k.cot } else { k.half_beam };
+            area = if chine_dry {
+                h * h * k.cot
+            } else {
+                k.ar0 + k.beam * h
+            };
+            let (b_dot2, b_slope2) = if chine_dry {
+                (h_dot * k.cot2, dh_dx * k.cot2)
+            } else {
+                (0.0, 0.0)
+            };
+            // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x', all over k1.
+            m_a = b * b;
+            m_a_dot = b * b_dot2;
+            m_a_slope = b * b_slope2;
+        }
         // Relative velocities U, V, the known part of V̇ and ∂V/∂x'.
         let rel = k.z_dot - ww;
         let u = k.uct - rel * k.st;
@@ -463,7 +638,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         };
         let f_h = momentum + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
         let v2 = v * if k.signed { v.abs() } else { v };
-        let f_cfd = b * v2;
+        let f_cfd = if WARPED { g.cosb[l] * b * v2 } else { b * v2 };
         let f_b = area;
         // Weights: w C_tr for f_h and f_cfd, w (or w C_tr) for buoyancy, zero where dry.
         let wc = if wet { w * c_tr[l] } else { 0.0 };
@@ -498,7 +673,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool>(
         s[F_B][l] += wb * f_b;
         s[M_B][l] += wb * x * f_b;
         s[VOLUME][l] += wv * area;
-        s[HALF_BEAMS][l] += wv * b;
+        s[HALF_BEAMS][l] += if WARPED { wv * (b / g.cosb[l]) } else { wv * b };
         s[KEEL][l] += wv;
     }
 }

@@ -29,8 +29,11 @@ pub const MAX_SCAN_INTERVALS: usize = 64;
 /// Scan intervals per wavelength in waves: a phase step of 22.5°, so a crossing pair is missed
 /// only where the surface grazes the level by less than about 2 % of the wave amplitude.
 pub const SCAN_PER_WAVELENGTH: f64 = 16.0;
-/// Most break points per instant: both ends plus two crossings per scan interval.
-const MAX_BREAKS: usize = 2 + 2 * MAX_SCAN_INTERVALS;
+/// Most fixed break points inside the hull: one per station of an offsets table.
+pub const MAX_FIXED_BREAKS: usize = crate::hull::MAX_ROWS;
+/// Most break points per instant: both ends, the fixed ones, and two crossings per scan
+/// interval (each fixed break adds at most one scan interval).
+const MAX_BREAKS: usize = 2 + MAX_FIXED_BREAKS + 2 * (MAX_SCAN_INTERVALS + MAX_FIXED_BREAKS + 1);
 /// Root tolerance as a fraction of the hull length: far below any force tolerance (the force
 /// error of a misplaced point is the integrand's jump times the error).
 const ROOT_TOL_FRACTION: f64 = 1e-12;
@@ -48,6 +51,9 @@ pub struct GaussPieces {
     chine_height_m: f64,
     transom: TransomCorrection,
     scan_intervals: usize,
+    /// Stations inside the hull where the lines' slopes may jump (offsets' stations, the start
+    /// of Fridsma's bow), aft to forward; every instant's pieces break there too.
+    fixed_breaks_m: Vec<f64>,
 }
 
 impl GaussPieces {
@@ -72,7 +78,24 @@ impl GaussPieces {
             chine_height_m,
             transom,
             scan_intervals: scan_intervals.clamp(1, MAX_SCAN_INTERVALS),
+            fixed_breaks_m: Vec::new(),
         }
+    }
+
+    /// The same rule breaking also at `stations_m` (body x', kept only strictly inside the
+    /// hull, sorted; at most [`MAX_FIXED_BREAKS`]): where a warped hull's lines change their
+    /// slope, so that each piece's integrand stays smooth.
+    pub fn with_fixed_breaks(mut self, stations_m: &[f64]) -> Self {
+        let mut b: Vec<f64> = stations_m
+            .iter()
+            .copied()
+            .filter(|&x| x > self.transom_x_m && x < self.bow_x_m)
+            .collect();
+        b.sort_by(f64::total_cmp);
+        b.dedup();
+        b.truncate(MAX_FIXED_BREAKS);
+        self.fixed_breaks_m = b;
+        self
     }
 
     /// Scan intervals for a hull of keel length `length_m` in a wave of length `wavelength_m`
@@ -108,13 +131,21 @@ impl GaussPieces {
     /// Visit every node of every wetted piece with its weight (m) and C_tr. No allocation: the
     /// break points live in a fixed array on the stack.
     #[inline]
-    pub fn for_each_node(
+    pub fn for_each_node(&self, immersion_at: impl Fn(f64) -> f64, f: impl FnMut(f64, f64, f64)) {
+        let hc = self.chine_height_m;
+        self.for_each_node_levels(|x| (immersion_at(x), hc), f);
+    }
+
+    /// [`Self::for_each_node`] for a hull whose chine height varies: `levels_at(x')` gives the
+    /// immersion h and the local chine height h_c there.
+    #[inline]
+    pub fn for_each_node_levels(
         &self,
-        immersion_at: impl Fn(f64) -> f64,
+        levels_at: impl Fn(f64) -> (f64, f64),
         mut f: impl FnMut(f64, f64, f64),
     ) {
         let mut breaks = [0.0f64; MAX_BREAKS];
-        let nb = self.break_points(&immersion_at, &mut breaks);
+        let nb = self.break_points(&levels_at, &mut breaks);
         for pair in breaks[..nb].windows(2) {
             let (a, b) = (pair[0], pair[1]);
             if b <= a {
@@ -122,7 +153,7 @@ impl GaussPieces {
             }
             let mid = 0.5 * (a + b);
             // One probe per piece decides whether it is wet; crossings lie only at its ends.
-            if immersion_at(mid) <= 0.0 {
+            if levels_at(mid).0 <= 0.0 {
                 continue;
             }
             let half = 0.5 * (b - a);
@@ -133,48 +164,71 @@ impl GaussPieces {
         }
     }
 
-    /// Fill `breaks` with the transom, every crossing of h = 0 and h = h_c in order, and the
-    /// bow; returns how many.
+    /// Fill `breaks` with the transom, every fixed break, every crossing of h = 0 and h = h_c
+    /// in order, and the bow; returns how many. Each stretch between fixed breaks is scanned
+    /// with its share of the scan intervals (at least one).
     fn break_points(
         &self,
-        immersion_at: &impl Fn(f64) -> f64,
+        levels_at: &impl Fn(f64) -> (f64, f64),
         breaks: &mut [f64; MAX_BREAKS],
     ) -> usize {
         let (x_tr, x_bow) = (self.transom_x_m, self.bow_x_m);
-        let n = self.scan_intervals;
-        let dx = (x_bow - x_tr) / n as f64;
-        let tol = ROOT_TOL_FRACTION * (x_bow - x_tr).abs();
+        let length = x_bow - x_tr;
+        let tol = ROOT_TOL_FRACTION * length.abs();
         let mut nb = 0;
         breaks[nb] = x_tr;
         nb += 1;
-        let (mut x0, mut h0) = (x_tr, immersion_at(x_tr));
-        for i in 1..=n {
-            let x1 = if i == n { x_bow } else { x_tr + i as f64 * dx };
-            let h1 = immersion_at(x1);
-            let first = nb;
-            for level in [0.0, self.chine_height_m] {
-                let (fa, fb) = (h0 - level, h1 - level);
-                if (fa > 0.0) != (fb > 0.0) {
-                    let root = find_root(
-                        |x| immersion_at(x) - level,
-                        Bracket {
-                            a: x0,
-                            fa,
-                            b: x1,
-                            fb,
-                        },
-                        tol,
-                        ROOT_MAX_ITER,
-                    )
-                    .unwrap_or(0.5 * (x0 + x1));
-                    breaks[nb] = root;
+        let (mut x0, (mut h0, mut c0)) = (x_tr, levels_at(x_tr));
+        let ends = self.fixed_breaks_m.iter().copied().chain([x_bow]);
+        let mut start = x_tr;
+        for end in ends {
+            let n = if self.fixed_breaks_m.is_empty() {
+                self.scan_intervals
+            } else {
+                ((self.scan_intervals as f64 * (end - start) / length).ceil() as usize).max(1)
+            };
+            let dx = (end - start) / n as f64;
+            for i in 1..=n {
+                let x1 = if i == n { end } else { start + i as f64 * dx };
+                let (h1, c1) = levels_at(x1);
+                let first = nb;
+                for level in 0..2 {
+                    let (fa, fb) = if level == 0 {
+                        (h0, h1)
+                    } else {
+                        (h0 - c0, h1 - c1)
+                    };
+                    if (fa > 0.0) != (fb > 0.0) {
+                        let g = |x: f64| {
+                            let (h, c) = levels_at(x);
+                            if level == 0 { h } else { h - c }
+                        };
+                        let root = find_root(
+                            g,
+                            Bracket {
+                                a: x0,
+                                fa,
+                                b: x1,
+                                fb,
+                            },
+                            tol,
+                            ROOT_MAX_ITER,
+                        )
+                        .unwrap_or(0.5 * (x0 + x1));
+                        breaks[nb] = root;
+                        nb += 1;
+                    }
+                }
+                if nb - first == 2 && breaks[first] > breaks[first + 1] {
+                    breaks.swap(first, first + 1);
+                }
+                if i == n && end < x_bow {
+                    breaks[nb] = end;
                     nb += 1;
                 }
+                (x0, h0, c0) = (x1, h1, c1);
             }
-            if nb - first == 2 && breaks[first] > breaks[first + 1] {
-                breaks.swap(first, first + 1);
-            }
-            (x0, h0) = (x1, h1);
+            start = end;
         }
         breaks[nb] = x_bow;
         nb + 1

@@ -4,7 +4,49 @@
 
 use super::pieces::GaussPieces;
 use super::transom::TransomCorrection;
+use crate::hull::{HullLines, PrismaticHull};
 use serde::{Deserialize, Serialize};
+
+/// A warped hull's sections at the uniform stations, as arrays over the stations (structure of
+/// arrays, for the vectorised kernel): what [`HullLines::section`] gives there, computed once
+/// per run because it depends on x' only.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct StationLines {
+    /// Keel height above the baseline z_k and its slope dz_k/dx'.
+    pub keel_height_m: Vec<f64>,
+    pub keel_slope: Vec<f64>,
+    /// Chine half-beam y_c, its slope, and chine rise h_c = z_c − z_k.
+    pub half_beam_m: Vec<f64>,
+    pub half_beam_slope: Vec<f64>,
+    pub chine_height_m: Vec<f64>,
+    /// cotβ and d(cotβ)/dx'.
+    pub cot_deadrise: Vec<f64>,
+    pub cot_deadrise_slope_1_m: Vec<f64>,
+    /// β, dβ/dx' and cosβ.
+    pub deadrise_rad: Vec<f64>,
+    pub deadrise_slope_rad_m: Vec<f64>,
+    pub cos_deadrise: Vec<f64>,
+}
+
+impl StationLines {
+    fn new(stations_m: &[f64], hull: &PrismaticHull, lines: &HullLines) -> Self {
+        let mut g = StationLines::default();
+        for &x in stations_m {
+            let s = lines.section(hull, x);
+            g.keel_height_m.push(s.keel_height_m);
+            g.keel_slope.push(s.keel_slope);
+            g.half_beam_m.push(s.half_beam_m);
+            g.half_beam_slope.push(s.half_beam_slope);
+            g.chine_height_m.push(s.chine_height_m);
+            g.cot_deadrise.push(s.cot_deadrise);
+            g.cot_deadrise_slope_1_m.push(s.cot_deadrise_slope_1_m);
+            g.deadrise_rad.push(s.deadrise_rad);
+            g.deadrise_slope_rad_m.push(s.deadrise_slope_rad_m);
+            g.cos_deadrise.push(s.deadrise_rad.cos());
+        }
+        g
+    }
+}
 
 /// The seed's method: the keel length cut into N equal strips, each represented by its midpoint
 /// (a midpoint rule, first order where the integrand jumps, as it does at chine wetting).
@@ -13,6 +55,8 @@ pub struct UniformStrips {
     x_m: Vec<f64>,
     c_tr: Vec<f64>,
     width_m: f64,
+    /// A warped hull's sections at the stations; `None` on a prism.
+    lines: Option<Box<StationLines>>,
 }
 
 impl UniformStrips {
@@ -23,7 +67,27 @@ impl UniformStrips {
             .map(|i| transom_x_m + (i as f64 + 0.5) * width_m)
             .collect();
         let c_tr = x_m.iter().map(|&x| c_tr.at(x)).collect();
-        Self { x_m, c_tr, width_m }
+        Self {
+            x_m,
+            c_tr,
+            width_m,
+            lines: None,
+        }
+    }
+
+    /// The same stations on a hull with `lines` (their sections tabulated unless a prism).
+    pub fn with_lines(mut self, hull: &PrismaticHull, lines: &HullLines) -> Self {
+        self.lines = if lines.is_prism() {
+            None
+        } else {
+            Some(Box::new(StationLines::new(&self.x_m, hull, lines)))
+        };
+        self
+    }
+
+    /// The warped hull's sections at the stations (`None` on a prism).
+    pub fn station_lines(&self) -> Option<&StationLines> {
+        self.lines.as_deref()
     }
 
     /// Number of strips.
@@ -117,6 +181,35 @@ impl Quadrature {
         }
     }
 
+    /// The rule `choice` over a hull with `lines`: uniform strips carry the stations'
+    /// sections, Gauss pieces also break at the lines' own stations (and h_c is found per
+    /// station, see [`GaussPieces::for_each_node_levels`]). On a prism, [`Self::build`].
+    pub fn build_for(
+        choice: QuadratureChoice,
+        hull: &PrismaticHull,
+        lines: &HullLines,
+        transom: &TransomCorrection,
+        scan_intervals: usize,
+    ) -> Self {
+        let q = Self::build(
+            choice,
+            hull.transom_x_m(),
+            hull.bow_x_m(),
+            hull.chine_height_m(),
+            transom,
+            scan_intervals,
+        );
+        if lines.is_prism() {
+            return q;
+        }
+        match q {
+            Quadrature::Uniform(s) => Quadrature::Uniform(s.with_lines(hull, lines)),
+            Quadrature::Gauss(g) => {
+                Quadrature::Gauss(g.with_fixed_breaks(&lines.break_stations_m(hull)))
+            }
+        }
+    }
+
     /// The same rule with another scan resolution (a no-op for uniform strips).
     pub fn with_scan_intervals(&self, scan_intervals: usize) -> Self {
         match self {
@@ -140,6 +233,24 @@ impl Quadrature {
                 }
             }
             Quadrature::Gauss(g) => g.for_each_node(immersion_at, f),
+        }
+    }
+
+    /// [`Self::for_each_node`] on a hull whose chine height varies: `levels_at(x')` gives the
+    /// immersion h and the local chine height h_c.
+    #[inline]
+    pub fn for_each_node_levels(
+        &self,
+        levels_at: impl Fn(f64) -> (f64, f64),
+        mut f: impl FnMut(f64, f64, f64),
+    ) {
+        match self {
+            Quadrature::Uniform(s) => {
+                for (&x, &c) in s.x_m.iter().zip(&s.c_tr) {
+                    f(x, s.width_m, c);
+                }
+            }
+            Quadrature::Gauss(g) => g.for_each_node_levels(levels_at, f),
         }
     }
 

@@ -52,16 +52,24 @@ pub struct KeelPoint {
 }
 
 impl Instant<'_> {
-    /// The keel point of station `x_m` (MODEL.md: `x_k`, `z_k`, `d`).
+    /// The keel point of station `x_m` of a prism (MODEL.md: `x_k`, `z_k`, `d`), VCG below G.
     #[inline]
     pub fn keel_point(&self, x_m: f64) -> KeelPoint {
-        let xk = self.x_g_m + x_m * self.cos_theta + self.vcg_m * self.sin_theta;
-        let zk = self.z_g_m - x_m * self.sin_theta + self.vcg_m * self.cos_theta;
+        self.keel_point_below(x_m, self.vcg_m)
+    }
+
+    /// The keel point of station `x_m` lying `below_g_m` below G along z' (MODEL.md, offsets:
+    /// `z'_k = VCG − z_k(ξ)`): `x_k = x_G + x' cosθ + z'_k sinθ`, `z_k = z_G − x' sinθ + z'_k cosθ`,
+    /// `ẋ_k = U0 − x' sinθ θ̇ + z'_k cosθ θ̇`.
+    #[inline]
+    pub fn keel_point_below(&self, x_m: f64, below_g_m: f64) -> KeelPoint {
+        let xk = self.x_g_m + x_m * self.cos_theta + below_g_m * self.sin_theta;
+        let zk = self.z_g_m - x_m * self.sin_theta + below_g_m * self.cos_theta;
         let wave = self.wave.at(xk, self.t_s, self.ramp);
         KeelPoint {
             x_m: xk,
             x_dot_m_s: self.speed_m_s
-                + self.theta_dot_rad_s * (self.vcg_m * self.cos_theta - x_m * self.sin_theta),
+                + self.theta_dot_rad_s * (below_g_m * self.cos_theta - x_m * self.sin_theta),
             depth_m: zk + wave.elevation_m,
             wave,
         }
@@ -76,10 +84,18 @@ impl Instant<'_> {
         }
     }
 
-    /// The immersion h at station x' (for quadratures that locate keel entry and chine wetting).
+    /// The immersion h at station x' of a prism (for quadratures that locate keel entry and
+    /// chine wetting).
     #[inline]
     pub fn immersion_at(&self, x_m: f64) -> f64 {
         self.immersion_m(self.keel_point(x_m).depth_m)
+    }
+
+    /// The immersion h at station x' of a section whose keel is `keel_height_m` above the
+    /// baseline.
+    #[inline]
+    pub fn immersion_of(&self, x_m: f64, keel_height_m: f64) -> f64 {
+        self.immersion_m(self.keel_point_below(x_m, self.vcg_m - keel_height_m).depth_m)
     }
 }
 
@@ -123,7 +139,9 @@ pub struct SectionForces {
 pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> SectionForces {
     let o = inst.options;
     let (st, ct) = (inst.sin_theta, inst.cos_theta);
-    let kp = inst.keel_point(x_m);
+    // The section's keel point, z'_k = VCG − z_k(ξ) below G (VCG on a prism).
+    let below_g_m = inst.vcg_m - shape.keel_height_m;
+    let kp = inst.keel_point_below(x_m, below_g_m);
     let d = kp.depth_m;
     let h = inst.immersion_m(d);
     let zone = shape.zone(h);
@@ -148,35 +166,48 @@ pub fn section_forces(inst: &Instant, shape: &SectionShape, x_m: f64) -> Section
     let ww_dot = decay * (kp.wave.orbital_velocity_dt + kp.x_dot_m_s * kp.wave.orbital_velocity_dx);
     let ww_slope = decay * ct * kp.wave.orbital_velocity_dx;
 
-    // Keel depth rate ḋ and immersion rate ḣ.
+    // Keel depth rate ḋ and immersion rate ḣ; the keel depth's slope along the hull,
+    // `∂d/∂x' = −sinθ − z_k' cosθ + ζ_x (cosθ − z_k' sinθ)` (MODEL.md, offsets; z_k' = 0 on a
+    // prism, where it is the seed's `−sinθ + ζ_x cosθ` exactly).
     let td = inst.theta_dot_rad_s;
-    let d_dot = inst.z_g_dot_m_s - x_m * ct * td - inst.vcg_m * st * td
+    let d_dot = inst.z_g_dot_m_s - x_m * ct * td - below_g_m * st * td
         + kp.wave.elevation_dt_m_s
         + kp.wave.elevation_dx * kp.x_dot_m_s;
+    let zs = shape.keel_slope;
+    let dd_dx = (-st - zs * ct) + kp.wave.elevation_dx * (ct - zs * st);
     let (h_dot, dh_dx) = match o.immersion {
-        Immersion::Normal => (
-            d_dot / ct + d * st * td / (ct * ct),
-            (-st + kp.wave.elevation_dx * ct) / ct,
-        ),
-        Immersion::Cos => (
-            d_dot * ct - d * st * td,
-            (-st + kp.wave.elevation_dx * ct) * ct,
-        ),
+        Immersion::Normal => (d_dot / ct + d * st * td / (ct * ct), dd_dx / ct),
+        Immersion::Cos => (d_dot * ct - d * st * td, dd_dx * ct),
     };
 
-    // Added mass m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x'; b grows
-    // only while the chine is dry.
+    // Added mass m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x'
+    // (+ ∂C_m/∂x' (π/2) ρ b² where the deadrise warps); at a fixed station b grows only while
+    // the chine is dry, and ∂b/∂x' has the planform and profile terms of MODEL.md's offsets.
     let (m_a, m_a_dot, m_a_slope) = if o.hydrodynamic {
         let cm = o.added_mass_coefficient.value(shape.deadrise_rad);
-        let (b_dot, b_slope) = if zone == Zone::DryChine {
-            (h_dot * shape.cot_deadrise, dh_dx * shape.cot_deadrise)
+        let b_dot = if zone == Zone::DryChine {
+            h_dot * shape.cot_deadrise
         } else {
-            (0.0, 0.0)
+            0.0
+        };
+        let (b_slope, cm_slope) = if shape.is_prismatic() {
+            let b_slope = if zone == Zone::DryChine {
+                dh_dx * shape.cot_deadrise
+            } else {
+                0.0
+            };
+            (b_slope, 0.0)
+        } else {
+            (
+                shape.half_beam_wetted_slope(h, dh_dx),
+                o.added_mass_coefficient
+                    .slope(shape.deadrise_rad, shape.deadrise_slope_rad_m),
+            )
         };
         (
             cm * 0.5 * PI * rho * b * b,
             cm * PI * rho * b * b_dot,
-            cm * PI * rho * b * b_slope,
+            cm * PI * rho * b * b_slope + cm_slope * 0.5 * PI * rho * b * b,
         )
     } else {
         (0.0, 0.0, 0.0)

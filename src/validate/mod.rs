@@ -166,6 +166,9 @@ pub fn fridsma_particulars(model: &str) -> Option<CaseFile> {
         mass_kg: None,
         displacement_m3: Some(0.608 * beam_m.powi(3)),
         gyradius_m: gyradius * length_m,
+        offsets: None,
+        interpolation: None,
+        bow: None,
     };
     f.speed = SpeedSpec {
         v_over_sqrt_l: Some(v),

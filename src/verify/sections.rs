@@ -68,7 +68,7 @@ pub fn distribution_rows(
     let inst = model.instant(t_s, y);
     let ct = inst.cos_theta;
     let on_buoyancy = model.options.transom_on_buoyancy;
-    distribution(&inst, &model.hull, &model.quadrature)
+    distribution(&inst, &model.hull, &model.lines, &model.quadrature)
         .into_iter()
         .map(|(s, w, c_tr)| {
             let accel = s.added_mass_kg_m * (e.z_ddot_m_s2 * ct - e.theta_ddot_rad_s2 * s.x_m);
@@ -78,7 +78,7 @@ pub fn distribution_rows(
             let zone = if s.immersion_m <= 0.0 {
                 Zone::DryKeel
             } else {
-                model.hull.section_at(s.x_m).zone(s.immersion_m)
+                model.lines.section(&model.hull, s.x_m).zone(s.immersion_m)
             };
             DistributionRow {
                 quadrature: choice.name(),
@@ -109,8 +109,9 @@ pub fn distribution_rows(
 
 /// The model of `case` with another quadrature.
 pub fn model_with(case: &Case, choice: QuadratureChoice) -> PlaningModel {
-    PlaningModel::with_quadrature(
+    PlaningModel::of_hull(
         case.hull,
+        case.lines.clone(),
         case.water,
         case.speed_m_s,
         case.wave,
