@@ -10,7 +10,8 @@
 //! ```text
 //! hull → waves → strip (sections, quadrature, integrals C_A…C_R) → dynamics (2×2 solve,
 //! friction, right-hand side) → integrate (fixed-step schemes, Dormand–Prince) → simulate
-//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end)
+//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end;
+//! hydrostatics at rest)
 //! → analysis (statistics, steady state, RMSE) → studies (calm, rao, verify, validate; sweep)
 //! → io (case files, presets, CSV/JSON, plots, report)
 //! ```
@@ -19,7 +20,7 @@
 //! |---|---|
 //! | [`units`] | unit conversions at the edges (degrees, knots, V/√L) |
 //! | [`water`] | density, viscosity, gravity |
-//! | [`hull`] | prismatic hard-chine geometry and mass properties |
+//! | [`hull`] | hard-chine geometry (prism, Fridsma's bow, offsets tables) and mass properties |
 //! | [`waves`] | calm water, regular linear deep-water head waves, the amplitude ramp |
 //! | [`model`] | model options with MODEL.md's defaults |
 //! | [`strip`] | one section's kinematics and forces, transom factor, quadratures, C_A…C_R |
@@ -30,6 +31,7 @@
 //! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
 //! | [`run`] | one case end to end: rest, running attitude, wave run, steady response |
+//! | [`hydrostatics`] | the hull at rest (`planing hull`): volume, LCB, attitude, wetted lengths, lines |
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`sweep`] | parallel runs with progress, a resumable journal and clean interruption |
@@ -48,6 +50,7 @@ pub mod dynamics;
 pub mod envelope;
 pub mod equilibrium;
 pub mod hull;
+pub mod hydrostatics;
 pub mod integrate;
 pub mod io;
 pub mod model;

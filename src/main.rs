@@ -19,6 +19,7 @@ fn main() -> ExitCode {
         Command::Validate(args) => cli::validate::run(args),
         Command::Converge(args) => cli::converge::run(args),
         Command::Sections(args) => cli::sections::run(args),
+        Command::Hull(args) => cli::hull::run(args),
         Command::Presets { name } => presets_command(name.as_deref()),
     };
     match result {

@@ -4,6 +4,7 @@
 pub mod calm;
 pub mod case_args;
 pub mod converge;
+pub mod hull;
 pub mod rao;
 pub mod run;
 pub mod sections;
@@ -40,6 +41,10 @@ pub enum Command {
     /// Sectional forces and added mass along the length at one instant (seed Figs 1, 9), the
     /// integrals C_A…C_R, and force convergence over sections (Figs 7–8).
     Sections(sections::SectionsArgs),
+    /// The hull at rest and its lines: displaced volume, LCB, floating attitude and draft,
+    /// wetted keel and chine lengths and wetted area in hull.json; profile, half-breadth and
+    /// body plan in lines.svg and lines.png.
+    Hull(hull::HullArgs),
     /// List the built-in presets, or print one as a case file.
     Presets {
         /// Print this preset as TOML.

@@ -138,8 +138,13 @@ impl PlaningModel {
             speed_m_s,
             water.gravity_m_s2,
         );
-        let quadrature =
-            Quadrature::build_for(choice, &hull, &lines, &transom, scan_intervals(&hull, &wave));
+        let quadrature = Quadrature::build_for(
+            choice,
+            &hull,
+            &lines,
+            &transom,
+            scan_intervals(&hull, &wave),
+        );
         Self {
             hull,
             lines,

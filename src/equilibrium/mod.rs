@@ -6,7 +6,9 @@
 //! for each trim the heave that balances the weight (bracketed, monotone in depth), then the trim
 //! at which the balanced moment changes sign from bow-up to bow-down (statically stable in
 //! pitch). Both roots are bracketed, so the small force jumps of uniform strips cannot derail
-//! them.
+//! them. A stable root bow-down of the run envelope's least trim (−5°) is taken only when there
+//! is no other: a hull whose bow narrows and rises (Fridsma's bow) also balances near −9° with
+//! its stem dug in, which no tank test ran at.
 //!
 //! Stability is judged by a calm time march from that attitude with a small pitch disturbance
 //! ([`porpoising`]): a run whose pitch keeps oscillating by more than a threshold after the
@@ -85,15 +87,24 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
     let m_lo = moment(lo)?;
     let (mut a, mut fa) = (lo, m_lo);
     let mut bracket = None;
+    // A root bow-down of the physical envelope's least trim (a narrowing bow, e.g. Fridsma's,
+    // can balance there with the stem dug in) is kept only if no other is found above it.
+    let least_trim = crate::envelope::Envelope::default().trim_deg.0.to_radians();
+    let mut bow_down = None;
     while a < hi {
         let b = (a + step).min(hi);
         let fb = moment(b)?;
         if fa > 0.0 && fb <= 0.0 {
-            bracket = Some(Bracket { a, fa, b, fb });
-            break;
+            if b < least_trim {
+                bow_down.get_or_insert(Bracket { a, fa, b, fb });
+            } else {
+                bracket = Some(Bracket { a, fa, b, fb });
+                break;
+            }
         }
         (a, fa) = (b, fb);
     }
+    let bracket = bracket.or(bow_down);
     let Some(br) = bracket else {
         return Err(EquilibriumError::NoTrimBalance {
             lo_deg: TRIM_SEARCH_DEG.0,

@@ -330,7 +330,10 @@ mod tests {
         let mut last = -1.0;
         for i in 0..=300 {
             let (y, dy) = c.at(i as f64 * 0.01);
-            assert!((-1e-15..=1.0 + 1e-15).contains(&y) && dy >= -1e-12, "at {i}: {y} {dy}");
+            assert!(
+                (-1e-15..=1.0 + 1e-15).contains(&y) && dy >= -1e-12,
+                "at {i}: {y} {dy}"
+            );
             assert!(y >= last - 1e-15);
             last = y;
         }
@@ -343,7 +346,11 @@ mod tests {
         for &x in &[0.2, 0.9, 1.7] {
             let d = 1e-6;
             let fd = (c.at(x + d).0 - c.at(x - d).0) / (2.0 * d);
-            assert!((fd - c.at(x).1).abs() < 1e-7, "at {x}: {fd} vs {}", c.at(x).1);
+            assert!(
+                (fd - c.at(x).1).abs() < 1e-7,
+                "at {x}: {fd} vs {}",
+                c.at(x).1
+            );
         }
     }
 

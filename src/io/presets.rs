@@ -22,7 +22,9 @@
 //!   tested, carry it. The seed's Table 1 presets stay prismatic to the stem, as the seed
 //!   simulated them.
 
-use super::case::{BowKind, CaseError, CaseFile, HullSpec, NumericsSpec, SpeedSpec, WaveKind, WaveSpec};
+use super::case::{
+    BowKind, CaseError, CaseFile, HullSpec, NumericsSpec, SpeedSpec, WaveKind, WaveSpec,
+};
 use crate::model::ModelOptions;
 use crate::water::Water;
 

@@ -95,7 +95,10 @@ impl Instant<'_> {
     /// baseline.
     #[inline]
     pub fn immersion_of(&self, x_m: f64, keel_height_m: f64) -> f64 {
-        self.immersion_m(self.keel_point_below(x_m, self.vcg_m - keel_height_m).depth_m)
+        self.immersion_m(
+            self.keel_point_below(x_m, self.vcg_m - keel_height_m)
+                .depth_m,
+        )
     }
 }
 

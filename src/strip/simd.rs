@@ -204,3 +204,68 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod warped_tests {
+    use crate::dynamics::PlaningModel;
+    use crate::hull::{HullLines, PrismaticHull};
+    use crate::model::ModelOptions;
+    use crate::strip::{Quadrature, QuadratureChoice, integrate, integrate_by_node};
+    use crate::water::Water;
+    use crate::waves::{RegularWave, Wave};
+
+    /// The kernel's sums and the plain node-by-node statement of the same formulas differ by
+    /// the order of summation and the rotated wave phase only: round-off of sums of ~200 terms
+    /// that partly cancel (C_F, C_G change sign along the hull), relative to the larger.
+    const SUM_ORDER_REL: f64 = 1e-9;
+
+    #[test]
+    fn warped_kernel_equals_the_node_by_node_formulas() {
+        let hull = PrismaticHull {
+            length_m: 1.15,
+            beam_m: 0.23,
+            deadrise_rad: 20f64.to_radians(),
+            lcg_from_transom_m: 0.44,
+            vcg_m: 0.06,
+            mass_kg: 7.39,
+            gyradius_m: 0.29235,
+        };
+        let water = Water::default();
+        for calm in [false, true] {
+            let wave = if calm {
+                Wave::Calm
+            } else {
+                Wave::Regular(RegularWave::new(0.0255, 1.2, water.gravity_m_s2))
+            };
+            let model = PlaningModel::of_hull(
+                hull,
+                HullLines::FridsmaBow,
+                water,
+                6.0,
+                wave,
+                ModelOptions::default(),
+                QuadratureChoice::Uniform { sections: 203 },
+                1.2,
+            );
+            assert!(matches!(model.quadrature, Quadrature::Uniform(_)));
+            for i in 0..16 {
+                let t = 0.15 * i as f64;
+                let y = [-0.03 + 0.001 * i as f64, 0.07, 0.1, -0.3];
+                let inst = model.instant(t, &y);
+                let fast = integrate(&inst, &model.hull, &model.lines, &model.quadrature);
+                let plain = integrate_by_node(&inst, &model.hull, &model.lines, &model.quadrature);
+                assert!(plain.wetted_keel_m > 0.0);
+                let a = serde_json::to_value(fast).unwrap();
+                let b = serde_json::to_value(plain).unwrap();
+                for (k, va) in a.as_object().unwrap() {
+                    let (va, vb) = (va.as_f64().unwrap(), b[k].as_f64().unwrap());
+                    let scale = va.abs().max(vb.abs()).max(1e-6);
+                    assert!(
+                        (va - vb).abs() <= SUM_ORDER_REL * scale,
+                        "{k} at state {i} (calm {calm}): kernel {va} vs by node {vb}"
+                    );
+                }
+            }
+        }
+    }
+}
