@@ -71,7 +71,7 @@ pub fn hull_report(case: &Case) -> Result<HullReport, EquilibriumError> {
         nodes_per_piece: HYDROSTATICS_NODES,
     };
     let rest = rest_attitude(&c)?;
-    let (z, theta) = (rest.attitude.heave_m, rest.attitude.trim_rad);
+    let (z, theta) = (rest.attitude.depth_m, rest.attitude.trim_rad);
     // The model rest_attitude solved: zero speed, calm, hydrostatic options.
     let model = PlaningModel::of_hull(
         c.hull,
@@ -84,7 +84,7 @@ pub fn hull_report(case: &Case) -> Result<HullReport, EquilibriumError> {
         0.0,
     );
     let y = [z, theta, 0.0, 0.0];
-    let inst = model.instant(0.0, &y);
+    let inst = model.snapshot(0.0, &y);
     let hull = &case.hull;
     let (mut vol, mut moment, mut keel, mut chine, mut bottom, mut topsides) =
         (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);

@@ -18,7 +18,7 @@
 //!
 //! | module | concept |
 //! |---|---|
-//! | [`units`] | unit conversions at the edges (degrees, knots, V/√L) |
+//! | [`units`] | unit conversions at the edges (knots, V/√L, beam Froude number) |
 //! | [`water`] | density, viscosity, gravity |
 //! | [`hull`] | hard-chine geometry (prism, Fridsma's bow, offsets tables) and mass properties |
 //! | [`waves`] | calm water, regular linear deep-water head waves, the amplitude ramp |

@@ -369,9 +369,11 @@ mod tests {
         assert_eq!(start.half_beam_m, 0.115);
         assert_eq!(start.keel_height_m, 0.0);
         let stem = fridsma_section(&hull, 1.15);
-        assert_eq!(stem.half_beam_m, 0.0);
-        // The keel rises by B/16 at the stem (the 4.5/8 in of the 9 in model).
-        assert!((stem.keel_height_m - 0.23 / 16.0).abs() < 1e-15);
+        // s = (ξ − (L − B))/B rounds to within a few ulps of 1 at the stem, where √(1 − s²)
+        // magnifies them to ~1e-8: the beam closes to below 1e-8 B, the keel rises by B/16
+        // (the 4.5/8 in of the 9 in model).
+        assert!(stem.half_beam_m < 1e-8 * 0.23, "{}", stem.half_beam_m);
+        assert!((stem.keel_height_m - 0.23 / 16.0).abs() < 1e-9);
         assert!(stem.half_beam_slope.is_finite() && stem.keel_slope.is_finite());
     }
 }

@@ -21,7 +21,7 @@
 //!   and the constant factors of m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g)
 //!   multiply the sums once at the end instead of every station.
 //! - **Only what is asked.** `body::<false>` sums just the integrals the equations of motion
-//!   use (C_A, C_D, C_N, the known forces and moments, the wetted area and length), for an
+//!   use (C_A, C_D, C_N, the forces and moments without the accelerations, the wetted area and length), for an
 //!   integrator's stages; `body::<true>` sums all of C_A … C_R for diagnostics. The shared sums
 //!   are computed identically, so the accelerations agree bit for bit.
 //! - **Warped hulls.** On a hull with lines (`UniformStrips::station_lines`) every station
@@ -38,7 +38,7 @@
 
 use super::integrals::ForceIntegrals;
 use super::quadrature::{StationLines, UniformStrips};
-use super::section::Instant;
+use super::section::Snapshot;
 use crate::hull::PrismaticHull;
 use crate::model::{AddedMassCoefficient, CrossflowSign, Immersion};
 use crate::waves::Wave;
@@ -63,7 +63,7 @@ const C_E: usize = 3; // Σ wc ṁ_a V
 const C_F: usize = 4; // Σ wc U V ∂m_a/∂x'
 const C_G: usize = 5; // Σ wc U m_a ∂w_w/∂x'
 const C_H: usize = 6; // Σ wc U m_a
-const F_H: usize = 7; // Σ wc f_h (known part)
+const F_H: usize = 7; // Σ wc f_h without the accelerations
 const F_CFD: usize = 8; // Σ wc f_cfd
 const MOMENTS: usize = 9; // the same nine × x', at MOMENTS + j
 const C_N: usize = 18; // Σ wc m_a x'²
@@ -77,7 +77,7 @@ struct Sums([V; N_SUMS]);
 
 impl Sums {
     /// Lane sums in a fixed pairwise order, scaled by the constant factors left out per station
-    /// (`k1` on everything built from m_a, `k3` on f_cfd, `k4` on f_b), then the integrals.
+    /// (`m_a_factor` on everything built from m_a, `f_cfd_factor` on f_cfd, `f_b_factor` on f_b), then the integrals.
     /// Without `ALL` the coefficients the motion does not need (C_B, C_C, C_E … C_H, C_K,
     /// C_M, C_O … C_R) were not summed and are NaN.
     fn finish<const ALL: bool>(&self, k: &Consts) -> ForceIntegrals {
@@ -87,11 +87,11 @@ impl Sums {
         };
         let s = |j: usize| {
             let scale = match j {
-                F_B | M_B => k.k4,
-                F_CFD => k.k3,
-                j if j == MOMENTS + F_CFD => k.k3,
+                F_B | M_B => k.f_b_factor,
+                F_CFD => k.f_cfd_factor,
+                j if j == MOMENTS + F_CFD => k.f_cfd_factor,
                 VOLUME | HALF_BEAMS | KEEL => 1.0,
-                _ => k.k1,
+                _ => k.m_a_factor,
             };
             let needed = ALL
                 || !matches!(j, C_B | C_C | C_E | C_F | C_G | C_H)
@@ -117,8 +117,8 @@ impl Sums {
             c_p: s(MOMENTS + C_F),
             c_q: s(MOMENTS + C_G),
             c_r: s(MOMENTS + C_H),
-            f_h_known_n: s(F_H),
-            m_h_known_n_m: s(MOMENTS + F_H),
+            f_h_no_accel_n: s(F_H),
+            m_h_no_accel_n_m: s(MOMENTS + F_H),
             f_cfd_n: s(F_CFD),
             m_cfd_n_m: s(MOMENTS + F_CFD),
             f_b_n: s(F_B),
@@ -144,11 +144,13 @@ struct Consts {
     /// `ḋ = dd0 − x' θ̇ cosθ + ζ_t + ζ_x ẋ_k`, `dd0 = ż_G − VCG θ̇ sinθ`; `tdc = θ̇ cosθ`.
     dd0: f64,
     tdc: f64,
-    /// `h = d ih`; `ḣ = ḋ ih + d hd`; `∂h/∂x' = g0 + ζ_x g1` (the immersion rule).
-    ih: f64,
-    hd: f64,
-    g0: f64,
-    g1: f64,
+    /// The immersion rule (MODEL.md, `h = d / cosθ` or `d cosθ`) as factors:
+    /// `h = d · h_per_d`; `ḣ = ḋ · h_per_d + d · h_rate_per_d` (the θ̇ term of ḣ);
+    /// `∂h/∂x' = dh_dx_keel + ζ_x · dh_dx_per_zeta_x` (keel slope, wave slope).
+    h_per_d: f64,
+    h_rate_per_d: f64,
+    dh_dx_keel: f64,
+    dh_dx_per_zeta_x: f64,
     /// U0 cosθ and U0 sinθ.
     uct: f64,
     ust: f64,
@@ -160,12 +162,13 @@ struct Consts {
     half_beam: f64,
     beam: f64,
     ar0: f64,
-    /// `m_a = k1 b²`, `ṁ_a = k1 · 2b ḃ`, `∂m_a/∂x' = k1 · 2b ∂b/∂x'` (k1 = C_m π ρ / 2);
-    /// `f_cfd = k3 b V²` (k3 = C_DC cosβ ρ); `f_b = k4 A` (k4 = a_bf ρ g). The stations sum
-    /// without these factors; [`Sums::finish`] applies them once.
-    k1: f64,
-    k3: f64,
-    k4: f64,
+    /// `m_a = m_a_factor b²`, `ṁ_a = m_a_factor · 2b ḃ`, `∂m_a/∂x' = m_a_factor · 2b ∂b/∂x'`
+    /// (`m_a_factor = C_m π ρ / 2`); `f_cfd = f_cfd_factor b V²` (`f_cfd_factor = C_DC cosβ ρ`);
+    /// `f_b = f_b_factor A` (`f_b_factor = a_bf ρ g`). The stations sum without these factors;
+    /// [`Sums::finish`] applies them once.
+    m_a_factor: f64,
+    f_cfd_factor: f64,
+    f_b_factor: f64,
     exit_rule: bool,
     signed: bool,
     transom_on_buoyancy: bool,
@@ -184,11 +187,11 @@ struct Consts {
 }
 
 impl Consts {
-    fn new(inst: &Instant, hull: &PrismaticHull, warped: bool) -> Self {
+    fn new(inst: &Snapshot, hull: &PrismaticHull, warped: bool) -> Self {
         let o = inst.options;
         let (st, ct, td) = (inst.sin_theta, inst.cos_theta, inst.theta_dot_rad_s);
         let shape = hull.section_at(0.0);
-        let (ih, hd, g0, g1) = match o.immersion {
+        let (h_per_d, h_rate_per_d, dh_dx_keel, dh_dx_per_zeta_x) = match o.immersion {
             Immersion::Normal => (1.0 / ct, st * td / (ct * ct), -st / ct, 1.0),
             Immersion::Cos => (ct, -st * td, -st * ct, ct * ct),
         };
@@ -242,10 +245,10 @@ impl Consts {
             tds: td * st,
             dd0: inst.z_g_dot_m_s - inst.vcg_m * st * td,
             tdc: ct * td,
-            ih,
-            hd,
-            g0,
-            g1,
+            h_per_d,
+            h_rate_per_d,
+            dh_dx_keel,
+            dh_dx_per_zeta_x,
             uct: inst.speed_m_s * ct,
             ust: inst.speed_m_s * st,
             hc,
@@ -255,9 +258,9 @@ impl Consts {
             half_beam,
             beam,
             ar0: hc * half_beam - beam * hc,
-            k1: cm * 0.5 * PI * rho,
-            k3: o.crossflow_drag_coefficient * cos_deadrise * rho,
-            k4: o.buoyancy_factor * rho * inst.gravity_m_s2,
+            m_a_factor: cm * 0.5 * PI * rho,
+            f_cfd_factor: o.crossflow_drag_coefficient * cos_deadrise * rho,
+            f_b_factor: o.buoyancy_factor * rho * inst.gravity_m_s2,
             exit_rule: o.exit_rule,
             signed: o.crossflow_sign == CrossflowSign::Signed,
             transom_on_buoyancy: o.transom_on_buoyancy,
@@ -277,7 +280,7 @@ impl Consts {
 /// The whole kernel; inlined into each instruction set's entry point in `simd.rs`.
 #[inline(always)]
 pub(super) fn body<const ALL: bool>(
-    inst: &Instant,
+    inst: &Snapshot,
     hull: &PrismaticHull,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -331,7 +334,7 @@ impl Phase {
     /// Move to the chunk that starts at station index `j0`, position `x0`: exact there (the
     /// reference's own argument) every [`ANCHOR_STATIONS`], else one chunk's rotation on.
     #[inline(always)]
-    fn move_to_chunk(&mut self, inst: &Instant, j0: usize, x0: f64) {
+    fn move_to_chunk(&mut self, inst: &Snapshot, j0: usize, x0: f64) {
         if j0.is_multiple_of(ANCHOR_STATIONS) {
             let xk = inst.x_g_m + x0 * inst.cos_theta + inst.vcg_m * inst.sin_theta;
             let (mut s0, mut c0) = (self.k * xk + self.om * inst.t_s).sin_cos();
@@ -419,7 +422,7 @@ fn small_sin_cos(d: f64) -> (f64, f64) {
 
 #[inline(always)]
 fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WARPED: bool>(
-    inst: &Instant,
+    inst: &Snapshot,
     k: &Consts,
     strips: &UniformStrips,
 ) -> ForceIntegrals {
@@ -528,7 +531,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
             k.zk0 - x[l] * k.st
         };
         d[l] = if REGULAR { zk + k.a[0] * ph_c[l] } else { zk };
-        h[l] = d[l] * k.ih;
+        h[l] = d[l] * k.h_per_d;
         any_wet |= valid[l] & (h[l] > 0.0);
     }
     if !any_wet {
@@ -579,7 +582,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
         if WARPED {
             let (zk, zs) = (g.zk[l], g.zs[l]);
             let d_dot = k.dd0 - x * k.tdc + zk * k.tds + zeta_t + zeta_x * x_dot;
-            h_dot = d_dot * k.ih + d * k.hd;
+            h_dot = d_dot * k.h_per_d + d * k.h_rate_per_d;
             let dh_dx = ((-k.st - zs * k.ct) + zeta_x * (k.ct - zs * k.st)) * k.ihx;
             let (yc, cot) = (g.yc[l], g.cot[l]);
             b = if chine_dry { h * cot } else { yc };
@@ -595,7 +598,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
                 (0.0, 2.0 * g.ys[l])
             };
             // C_m = (p0 + p1 β)² and ∂C_m/∂x' = 2 (p0 + p1 β) p1 ∂β/∂x' per station; m_a,
-            // ṁ_a, ∂m_a/∂x' (+ ∂C_m/∂x' b²) over k1 = (π/2) ρ.
+            // ṁ_a, ∂m_a/∂x' (+ ∂C_m/∂x' b²) over m_a_factor = (π/2) ρ.
             let r = k.p0 + k.p1 * g.beta[l];
             let cm = r * r;
             let cm_slope = 2.0 * r * k.p1 * g.dbeta[l];
@@ -604,8 +607,8 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
             m_a_slope = cm * (b * b_slope2) + cm_slope * (b * b);
         } else {
             let d_dot = k.dd0 - x * k.tdc + zeta_t + zeta_x * x_dot;
-            h_dot = d_dot * k.ih + d * k.hd;
-            let dh_dx = k.g0 + zeta_x * k.g1;
+            h_dot = d_dot * k.h_per_d + d * k.h_rate_per_d;
+            let dh_dx = k.dh_dx_keel + zeta_x * k.dh_dx_per_zeta_x;
             // Wetted half-beam b and area A (the three zones), ḃ and ∂b/∂x' (chine dry only).
             b = if chine_dry { h * k.cot } else { k.half_beam };
             area = if chine_dry {
@@ -618,7 +621,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
             } else {
                 (0.0, 0.0)
             };
-            // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x', all over k1.
+            // m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x', all over m_a_factor.
             m_a = b * b;
             m_a_dot = b * b_dot2;
             m_a_slope = b * b_slope2;
@@ -627,16 +630,16 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
         let rel = k.z_dot - ww;
         let u = k.uct - rel * k.st;
         let v = k.ust + rel * k.ct - k.td * x;
-        let v_dot_known = k.td * u - ww_dot * k.ct;
+        let v_dot_no_accel = k.td * u - ww_dot * k.ct;
         // ∂V/∂x' = −θ̇ − cosθ ∂w_w/∂x' (MODEL.md), with ∂w_w/∂x' = cosθ ∂w_w/∂x already.
         let dv_dx = -k.td - k.ct * ww_slope;
-        // f_h (known part, over k1), f_cfd (over k3), f_b (over k4).
+        // f_h without the accelerations (over m_a_factor), f_cfd (over f_cfd_factor), f_b (over f_b_factor).
         let momentum = if k.exit_rule & (h_dot < 0.0) {
             0.0
         } else {
             m_a_dot * v
         };
-        let f_h = momentum + m_a * v_dot_known - u * (v * m_a_slope + m_a * dv_dx);
+        let f_h = momentum + m_a * v_dot_no_accel - u * (v * m_a_slope + m_a * dv_dx);
         let v2 = v * if k.signed { v.abs() } else { v };
         let f_cfd = if WARPED { g.cosb[l] * b * v2 } else { b * v2 };
         let f_b = area;
