@@ -76,7 +76,11 @@ pub fn parse_offsets(text: &str, path: &Path) -> Result<Vec<OffsetsRow>, Offsets
         .headers()
         .map_err(|e| bad(path, 1, "header", e, COLUMNS.join(",")))?
         .clone();
-    let header_line = reader.position().line().max(1);
+    // The header is the first line that is not a comment.
+    let header_line = 1 + text
+        .lines()
+        .take_while(|l| l.trim_start().starts_with('#'))
+        .count() as u64;
     let names: Vec<&str> = header.iter().collect();
     for (i, want) in COLUMNS.iter().enumerate() {
         match names.get(i) {
