@@ -10,7 +10,9 @@
 //!     target/release/deps/instructions-<hash> 200
 //! ```
 //!
-//! and divide the collected instructions by the printed station evaluations. Without valgrind
+//! and divide the collected instructions by the printed station evaluations. A second argument
+//! `offsets` (the same prism as a two-row offsets table) or `fridsma-bow` runs the same
+//! workloads on the warped-hull path (cost per station against the prism's). Without valgrind
 //! (`cargo bench --bench instructions`) it prints the wall-clock time of the same workloads.
 
 mod common;
@@ -72,6 +74,15 @@ fn main() {
         .find_map(|a| a.parse().ok())
         .unwrap_or(200usize);
     let case = common::preset_b_wave(stations, common::LAMBDA_OVER_L, common::H_OVER_B);
+    let case = match std::env::args()
+        .skip(1)
+        .find(|a| a == "offsets" || a == "fridsma-bow")
+    {
+        Some(a) if a == "offsets" => common::prism_as_offsets(&case),
+        Some(_) => common::with_fridsma_bow(&case),
+        None => case,
+    };
+    println!("lines: {}", case.lines.kind());
     let (mut model, states) = common::sampled_states(&case);
 
     let wet: f64 = states

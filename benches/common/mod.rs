@@ -71,3 +71,33 @@ pub fn sampled_states(case: &Case) -> (PlaningModel, Vec<(f64, State)>) {
         .collect();
     (model, states)
 }
+
+/// Preset B's prism given as a two-row offsets table (transom and stem, the same B, β and
+/// straight keel): the same hull and states as [`preset_b_wave`] through the warped-hull path,
+/// for the cost per station of per-station geometry against the prism's.
+pub fn prism_as_offsets(case: &Case) -> Case {
+    use planing::hull::{HullLines, Interpolation, Offsets, OffsetsRow};
+    let h = &case.hull;
+    let hc = h.chine_height_m();
+    let row = |x: f64| OffsetsRow {
+        x_from_transom_m: x,
+        keel_height_m: 0.0,
+        chine_half_beam_m: 0.5 * h.beam_m,
+        chine_height_m: hc,
+    };
+    let rows = vec![row(0.0), row(h.length_m)];
+    let mut c = case.clone();
+    c.lines = HullLines::Offsets(std::sync::Arc::new(Offsets::new(
+        "prism.csv".into(),
+        rows,
+        Interpolation::Pchip,
+    )));
+    c
+}
+
+/// Preset B with Fridsma's bow (MODEL.md's closed form).
+pub fn with_fridsma_bow(case: &Case) -> Case {
+    let mut c = case.clone();
+    c.lines = planing::hull::HullLines::FridsmaBow;
+    c
+}

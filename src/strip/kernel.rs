@@ -355,46 +355,45 @@ impl Phase {
     }
 }
 
-/// One chunk of a warped hull's sections (see [`StationLines`]).
+/// One chunk of a warped hull's sections (see [`StationLines`]), borrowed from its arrays.
 #[derive(Clone, Copy)]
-struct ChunkLines {
-    zk: V,
-    zs: V,
-    yc: V,
-    ys: V,
-    hc: V,
-    cot: V,
-    dcot: V,
-    beta: V,
-    dbeta: V,
-    cosb: V,
+struct ChunkLines<'a> {
+    zk: &'a V,
+    zs: &'a V,
+    yc: &'a V,
+    ys: &'a V,
+    hc: &'a V,
+    cot: &'a V,
+    dcot: &'a V,
+    beta: &'a V,
+    dbeta: &'a V,
+    cosb: &'a V,
+    secb: &'a V,
 }
 
-impl ChunkLines {
-    const PRISM: ChunkLines = ChunkLines {
-        zk: [0.0; LANES],
-        zs: [0.0; LANES],
-        yc: [0.0; LANES],
-        ys: [0.0; LANES],
-        hc: [0.0; LANES],
-        cot: [0.0; LANES],
-        dcot: [0.0; LANES],
-        beta: [0.0; LANES],
-        dbeta: [0.0; LANES],
-        cosb: [1.0; LANES],
+/// The sections of a prism's chunk (never read: the prism's path takes its constants).
+const PRISM_CHUNK: V = [0.0; LANES];
+
+impl<'a> ChunkLines<'a> {
+    const PRISM: ChunkLines<'static> = ChunkLines {
+        zk: &PRISM_CHUNK,
+        zs: &PRISM_CHUNK,
+        yc: &PRISM_CHUNK,
+        ys: &PRISM_CHUNK,
+        hc: &PRISM_CHUNK,
+        cot: &PRISM_CHUNK,
+        dcot: &PRISM_CHUNK,
+        beta: &PRISM_CHUNK,
+        dbeta: &PRISM_CHUNK,
+        cosb: &PRISM_CHUNK,
+        secb: &PRISM_CHUNK,
     };
 
-    /// Stations `j0 .. j0 + LANES` (past the end: the last station, masked out by the caller).
+    /// Stations `j0 .. j0 + LANES` of `g` (a full chunk).
     #[inline(always)]
-    fn at(g: &StationLines, j0: usize) -> Self {
-        let n = g.half_beam_m.len();
-        let pick = |v: &[f64]| -> V {
-            if j0 + LANES <= n {
-                v[j0..j0 + LANES].try_into().expect("chunk of LANES")
-            } else {
-                std::array::from_fn(|l| v[(j0 + l).min(n - 1)])
-            }
-        };
+    fn at(g: &'a StationLines, j0: usize) -> Self {
+        let pick =
+            |v: &'a [f64]| -> &'a V { v[j0..j0 + LANES].try_into().expect("chunk of LANES") };
         ChunkLines {
             zk: pick(&g.keel_height_m),
             zs: pick(&g.keel_slope),
@@ -406,6 +405,48 @@ impl ChunkLines {
             beta: pick(&g.deadrise_rad),
             dbeta: pick(&g.deadrise_slope_rad_m),
             cosb: pick(&g.cos_deadrise),
+            secb: pick(&g.sec_deadrise),
+        }
+    }
+}
+
+/// The last, partial chunk of a warped hull's sections, padded with its last station (masked
+/// out by the caller).
+struct TailLines([V; 11]);
+
+impl TailLines {
+    fn new(g: &StationLines, j0: usize) -> Self {
+        let n = g.half_beam_m.len();
+        let pad = |v: &[f64]| -> V { std::array::from_fn(|l| v[(j0 + l).min(n - 1)]) };
+        TailLines([
+            pad(&g.keel_height_m),
+            pad(&g.keel_slope),
+            pad(&g.half_beam_m),
+            pad(&g.half_beam_slope),
+            pad(&g.chine_height_m),
+            pad(&g.cot_deadrise),
+            pad(&g.cot_deadrise_slope_1_m),
+            pad(&g.deadrise_rad),
+            pad(&g.deadrise_slope_rad_m),
+            pad(&g.cos_deadrise),
+            pad(&g.sec_deadrise),
+        ])
+    }
+
+    fn chunk(&self) -> ChunkLines<'_> {
+        let a = &self.0;
+        ChunkLines {
+            zk: &a[0],
+            zs: &a[1],
+            yc: &a[2],
+            ys: &a[3],
+            hc: &a[4],
+            cot: &a[5],
+            dcot: &a[6],
+            beta: &a[7],
+            dbeta: &a[8],
+            cosb: &a[9],
+            secb: &a[10],
         }
     }
 }
@@ -471,10 +512,11 @@ fn stations<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WARPE
             c[l] = ctr[j0 + l];
             valid[l] = true;
         }
-        let g = match strips.station_lines() {
-            Some(g) if WARPED => ChunkLines::at(g, j0),
-            _ => ChunkLines::PRISM,
+        let tail = match strips.station_lines() {
+            Some(g) if WARPED => Some(TailLines::new(g, j0)),
+            _ => None,
         };
+        let g = tail.as_ref().map_or(ChunkLines::PRISM, TailLines::chunk);
         chunk_sums::<REGULAR, DECAY, ALL, WARPED>(k, &x, &c, w, &valid, &phase, &g, sums);
     }
     sums.finish::<ALL>(k)
@@ -496,7 +538,10 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
     // The wave phase at each keel point: the straight keel's, turned by δ = −k z_k sinθ on a
     // warped hull.
     let (mut ph_s, mut ph_c) = (phase.s, phase.c);
-    if REGULAR && WARPED {
+    // Chunks whose keel lies on the baseline (z_k = 0 at every lane: the prismatic part of a
+    // warped hull) need no correction.
+    let raised = WARPED && g.zk.iter().any(|&z| z != 0.0);
+    if REGULAR && raised {
         let mut big = false;
         for l in 0..LANES {
             let delta = k.dk * g.zk[l];
@@ -676,7 +721,7 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
         s[F_B][l] += wb * f_b;
         s[M_B][l] += wb * x * f_b;
         s[VOLUME][l] += wv * area;
-        s[HALF_BEAMS][l] += if WARPED { wv * (b / g.cosb[l]) } else { wv * b };
+        s[HALF_BEAMS][l] += if WARPED { wv * (b * g.secb[l]) } else { wv * b };
         s[KEEL][l] += wv;
     }
 }

@@ -22,10 +22,11 @@ pub struct StationLines {
     /// cotβ and d(cotβ)/dx'.
     pub cot_deadrise: Vec<f64>,
     pub cot_deadrise_slope_1_m: Vec<f64>,
-    /// β, dβ/dx' and cosβ.
+    /// β, dβ/dx', cosβ and 1/cosβ.
     pub deadrise_rad: Vec<f64>,
     pub deadrise_slope_rad_m: Vec<f64>,
     pub cos_deadrise: Vec<f64>,
+    pub sec_deadrise: Vec<f64>,
 }
 
 impl StationLines {
@@ -43,6 +44,7 @@ impl StationLines {
             g.deadrise_rad.push(s.deadrise_rad);
             g.deadrise_slope_rad_m.push(s.deadrise_slope_rad_m);
             g.cos_deadrise.push(s.deadrise_rad.cos());
+            g.sec_deadrise.push(1.0 / s.deadrise_rad.cos());
         }
         g
     }
