@@ -183,11 +183,13 @@ pub fn case_at_speed(case: &Case, speed_m_s: f64) -> Case {
 /// Savitsky's input for a case (weight `M g`, the case's water and roughness allowance).
 pub fn savitsky_input(case: &Case) -> SavitskyInput {
     let h = &case.hull;
+    // A hull with lines is compared through its transom section (MODEL.md): `beam_m` and
+    // `deadrise_rad` are that section's, and G's height is taken above its keel point.
     SavitskyInput {
         beam_m: h.beam_m,
         deadrise_rad: h.deadrise_rad,
         lcg_from_transom_m: h.lcg_from_transom_m,
-        vcg_m: h.vcg_m,
+        vcg_m: h.vcg_m - case.lines.transom_section(h).keel_height_m,
         weight_n: h.mass_kg * case.water.gravity_m_s2,
         speed_m_s: case.speed_m_s,
         density_kg_m3: case.water.density_kg_m3,
