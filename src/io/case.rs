@@ -67,7 +67,7 @@ impl CaseError {
 /// `[hull]`: give exactly one of `mass_kg` and `displacement_m3`. With `offsets` the length,
 /// beam and deadrise come from the table (its stem, its transom section) and may be left out;
 /// given too, they must agree with it. In memory a left-out length, beam or deadrise is the NaN of [`not_given`].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HullSpec {
     #[serde(default = "not_given", skip_serializing_if = "is_not_given")]
@@ -93,6 +93,25 @@ pub struct HullSpec {
     /// `"prism"` (default) or `"fridsma"`: Fridsma's bow one beam long on the prism.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bow: Option<BowKind>,
+}
+
+/// Field by field; a left-out length, beam or deadrise ([`not_given`]) equals itself, so a file
+/// without them still equals its own printed and re-read form.
+impl PartialEq for HullSpec {
+    fn eq(&self, o: &Self) -> bool {
+        let same = |a: f64, b: f64| a == b || (is_not_given(&a) && is_not_given(&b));
+        same(self.length_m, o.length_m)
+            && same(self.beam_m, o.beam_m)
+            && same(self.deadrise_deg, o.deadrise_deg)
+            && self.lcg_from_transom_m == o.lcg_from_transom_m
+            && self.vcg_m == o.vcg_m
+            && self.mass_kg == o.mass_kg
+            && self.displacement_m3 == o.displacement_m3
+            && self.gyradius_m == o.gyradius_m
+            && self.offsets == o.offsets
+            && self.interpolation == o.interpolation
+            && self.bow == o.bow
+    }
 }
 
 /// `[hull] bow`: the bow of a prismatic hull.

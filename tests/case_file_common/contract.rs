@@ -28,6 +28,9 @@ pub const KNOWN_FIELDS: &[&str] = &[
     "hull.mass_kg",
     "hull.displacement_m3",
     "hull.gyradius_m",
+    "hull.offsets",
+    "hull.interpolation",
+    "hull.bow",
     "speed",
     "speed.speed_m_s",
     "speed.v_over_sqrt_l",
@@ -101,6 +104,8 @@ pub fn check_file(file: &CaseFile) -> Result<Verdict, String> {
             check_error(&e)?;
             match e {
                 CaseError::Invalid { field, .. } => Ok(Verdict::Invalid(field)),
+                // A bad or missing offsets table: named by its file, line, column and value.
+                CaseError::Offsets(_) => Ok(Verdict::Invalid("hull.offsets".to_owned())),
                 other => Err(format!("resolve gave a non-validation error: {other}")),
             }
         }
@@ -146,6 +151,13 @@ pub fn check_error(e: &CaseError) -> Result<(), String> {
                 ));
             }
             Ok(())
+        }
+        CaseError::Offsets(_) => {
+            if shown.contains("offsets file") {
+                Ok(())
+            } else {
+                Err(format!("offsets error without its file: {shown}"))
+            }
         }
         other => Err(format!("unexpected error kind: {other}")),
     }
