@@ -115,6 +115,39 @@ fn the_gauss_quadrature_allocates_nothing_either() {
 }
 
 #[test]
+fn hulls_with_lines_allocate_nothing_either() {
+    // The warped example (an offsets table: per-station sections in the kernel, fixed breaks
+    // and a local chine height in the Gauss pieces) and Fridsma's bow, in waves.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/patrol-11m.toml");
+    let patrol = planing::io::case::CaseFile::read(&path)
+        .unwrap()
+        .resolve()
+        .unwrap();
+    let mut bow = preset("fridsma-b-r1275").unwrap();
+    bow.wave = Some(regular_wave(0.111, 3.0));
+    let bow = bow.resolve().unwrap();
+    for case in [patrol, bow] {
+        for choice in [
+            QuadratureChoice::Uniform { sections: 200 },
+            QuadratureChoice::Gauss { nodes_per_piece: 8 },
+        ] {
+            let mut c = case.clone();
+            c.numerics.quadrature = choice;
+            let model = model_of(&c);
+            let eq = steady_attitude(&model).unwrap();
+            let y = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
+            let (n, sum) = allocations_in(|| {
+                (0..100)
+                    .map(|i| model.evaluate(0.01 * i as f64, &y).z_ddot_m_s2)
+                    .sum::<f64>()
+            });
+            assert!(sum.is_finite());
+            assert_eq!(n, 0, "{} {choice:?}: {n} allocations", c.name);
+        }
+    }
+}
+
+#[test]
 fn a_march_allocates_nothing_per_step_under_every_scheme_and_dopri() {
     let (mut model, y0) = preset_b(200, true);
     for scheme in Scheme::EVERY {

@@ -6,8 +6,8 @@
 //! Models are the seed's Table 1 presets. The data README asks that a comparison with Fridsma's
 //! measurements also be run with Fridsma's own particulars (LCG, gyradius, VCG, length and beam
 //! as the other sources give them), so models A and B are run a second time that way, with
-//! Fridsma's bow as his models had it
-//! ([`fridsma_particulars`]) and both are reported, each labelled.
+//! Fridsma's bow as his models had it ([`fridsma_particulars`]), and both are reported, each
+//! labelled.
 
 pub mod calm;
 pub mod errors;
