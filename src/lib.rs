@@ -33,6 +33,7 @@
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`sweep`] | parallel runs with progress, a resumable journal and clean interruption |
+//! | [`plausibility`] | the case against the ranges of real planing craft; unit slips named |
 //! | [`diagnostics`] | warnings for numerics or regimes that cannot work; steadiness required |
 //! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`rao`] | regular-wave sweeps over λ/L and H/B |
@@ -51,6 +52,7 @@ pub mod hull;
 pub mod integrate;
 pub mod io;
 pub mod model;
+pub mod plausibility;
 pub mod rao;
 pub mod reference;
 pub mod roots;

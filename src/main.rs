@@ -7,6 +7,7 @@ use clap::Parser;
 use cli::{Cli, Command};
 use planing::io::case::CaseError;
 use planing::io::presets;
+use planing::plausibility::Implausible;
 use planing::sweep::interrupt;
 use std::process::ExitCode;
 
@@ -24,8 +25,9 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
-            if e.downcast_ref::<CaseError>().is_some() {
+            eprintln!("error: {}", message(&e));
+            if e.downcast_ref::<CaseError>().is_some() || e.downcast_ref::<Implausible>().is_some()
+            {
                 ExitCode::from(2)
             } else if interrupt::requested() {
                 // A sweep stopped by SIGINT/SIGTERM (its error says how to resume): 128 + SIGINT,
@@ -36,6 +38,23 @@ fn main() -> ExitCode {
             }
         }
     }
+}
+
+/// The error and its causes, each said once: a cause whose text its parent already quotes
+/// (`cannot write X: <io error>` over the io error itself) is not repeated.
+fn message(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if out.contains(&text) {
+            continue;
+        }
+        if !out.is_empty() {
+            out.push_str(": ");
+        }
+        out.push_str(&text);
+    }
+    out
 }
 
 fn presets_command(name: Option<&str>) -> anyhow::Result<()> {

@@ -3,6 +3,7 @@
 //! history and its steady response. A wave run stops once its response is steady (see
 //! `run::response`) or at its maximum duration.
 
+pub mod plot;
 mod response;
 #[cfg(test)]
 mod tests;
@@ -172,7 +173,8 @@ pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
         verdict: stab.verdict,
         pitch_double_amplitude_deg: stab.pitch_double_amplitude_rad.to_degrees(),
         heave_double_amplitude_m: stab.heave_double_amplitude_m,
-        oscillation_period_s: stab.period_s,
+        // A run that settles has no oscillation to give a period of.
+        oscillation_period_s: stab.period_s.filter(|_| stab.verdict != Verdict::Settles),
         settled_trim_deg: stab.mean_pitch_rad.to_degrees(),
         settled_heave_m: stab.mean_heave_m,
         first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),

@@ -9,6 +9,24 @@ pub const FOOT_M: f64 = 0.3048;
 /// Standard gravity, m/s² (the default; a case may set its own).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
 
+/// One mechanical (imperial) horsepower, 550 ft·lbf/s, in watts.
+pub const HORSEPOWER_W: f64 = 745.699_871_582_270_2;
+
+/// Speed in knots from m/s.
+pub fn knots_from_m_s(speed_m_s: f64) -> f64 {
+    speed_m_s / KNOT_M_S
+}
+
+/// Effective (towing) power `P_E = R U` in kW of a resistance `R` (N) at speed `U` (m/s).
+pub fn effective_power_kw(resistance_n: f64, speed_m_s: f64) -> f64 {
+    resistance_n * speed_m_s / 1000.0
+}
+
+/// Power in mechanical horsepower from kW.
+pub fn horsepower_from_kw(power_kw: f64) -> f64 {
+    power_kw * 1000.0 / HORSEPOWER_W
+}
+
 /// Degrees to radians.
 pub fn deg_to_rad(deg: f64) -> f64 {
     deg.to_radians()
@@ -52,6 +70,18 @@ mod tests {
         let v = speed_from_v_over_sqrt_l(4.0, 1.15);
         assert!((v - 3.997).abs() < 0.005, "V/√L 4 on 1.15 m is {v} m/s");
         assert!((v_over_sqrt_l_from_speed(v, 1.15) - 4.0).abs() < ROUND_OFF);
+    }
+
+    /// 1 kn = 1852 m per hour; 1 hp = 550 ft·lbf/s = 550 × 0.3048 m × 4.448 221 615 260 5 N/s.
+    #[test]
+    fn knots_and_horsepower_match_their_definitions() {
+        assert!((knots_from_m_s(1852.0 / 3600.0) - 1.0).abs() < ROUND_OFF);
+        let hp_w = 550.0 * FOOT_M * 4.448_221_615_260_5;
+        assert!((HORSEPOWER_W - hp_w).abs() < 1e-9, "{hp_w}");
+        // 10 kN at 10 m/s is 100 kW, 134.10 hp.
+        let kw = effective_power_kw(10_000.0, 10.0);
+        assert!((kw - 100.0).abs() < ROUND_OFF);
+        assert!((horsepower_from_kw(kw) - 134.102_208_9).abs() < 1e-6);
     }
 
     #[test]

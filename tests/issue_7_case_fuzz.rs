@@ -168,6 +168,7 @@ const KEYS: &[&str] = &[
     "displacement_m3",
     "gyradius_m",
     "speed_m_s",
+    "speed_kn",
     "v_over_sqrt_l",
     "beam_froude",
     "density_kg_m3",

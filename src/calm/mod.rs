@@ -52,6 +52,9 @@ pub struct CalmRow {
     /// Fridsma's V/√L (knots, feet).
     pub v_over_sqrt_l: f64,
     pub speed_m_s: f64,
+    /// Speed in knots.
+    #[serde(default)]
+    pub speed_kn: f64,
     /// C_v = U/√(gB).
     pub beam_froude: f64,
     /// Model's steady running trim θ (deg, bow up).
@@ -61,6 +64,15 @@ pub struct CalmRow {
     pub cg_rise_over_beam: Option<f64>,
     /// R_T/Δ, `R_T = (F_h + F_cfd) sinθ + D cosθ` (MODEL.md, "Totals").
     pub resistance_over_weight: Option<f64>,
+    /// R_T in N and kN, and the effective power `P_E = R_T U` in kW and mechanical hp.
+    #[serde(default)]
+    pub resistance_n: Option<f64>,
+    #[serde(default)]
+    pub resistance_kn: Option<f64>,
+    #[serde(default)]
+    pub effective_power_kw: Option<f64>,
+    #[serde(default)]
+    pub effective_power_hp: Option<f64>,
     /// Pressure part `(F_h + F_cfd) sinθ / Δ`.
     pub pressure_resistance_over_weight: Option<f64>,
     /// Friction part `D cosθ / Δ`.
@@ -124,11 +136,16 @@ impl CalmRow {
         CalmRow {
             v_over_sqrt_l: case.v_over_sqrt_l(),
             speed_m_s: case.speed_m_s,
+            speed_kn: crate::units::knots_from_m_s(case.speed_m_s),
             beam_froude: case.beam_froude(),
             trim_deg: None,
             cg_rise_m: None,
             cg_rise_over_beam: None,
             resistance_over_weight: None,
+            resistance_n: None,
+            resistance_kn: None,
+            effective_power_kw: None,
+            effective_power_hp: None,
             pressure_resistance_over_weight: None,
             friction_resistance_over_weight: None,
             wetted_keel_over_beam: None,
@@ -252,6 +269,12 @@ pub fn calm_row(
             row.cg_rise_m = Some(m.cg_rise_m);
             row.cg_rise_over_beam = Some(m.cg_rise_m / b);
             row.resistance_over_weight = Some(m.resistance.0);
+            let r_n = m.resistance.0 * case.hull.mass_kg * case.water.gravity_m_s2;
+            let p_kw = crate::units::effective_power_kw(r_n, case.speed_m_s);
+            row.resistance_n = Some(r_n);
+            row.resistance_kn = Some(r_n / 1000.0);
+            row.effective_power_kw = Some(p_kw);
+            row.effective_power_hp = Some(crate::units::horsepower_from_kw(p_kw));
             row.pressure_resistance_over_weight = Some(m.resistance.1);
             row.friction_resistance_over_weight = Some(m.resistance.2);
             row.wetted_keel_over_beam = Some(m.wetted_keel_m / b);
@@ -283,7 +306,8 @@ pub fn calm_row(
             row.verdict = Some(s.verdict);
             row.pitch_amplitude_deg = da_deg.map(|d| 0.5 * d);
             row.pitch_double_amplitude_deg = da_deg;
-            row.porpoising_period_s = s.period_s;
+            // A run that settles has no oscillation to give a period of.
+            row.porpoising_period_s = s.period_s.filter(|_| s.verdict != Verdict::Settles);
             row.heave_double_amplitude_m = finite(s.heave_double_amplitude_m);
             row.oscillation_cycles = Some(s.cycles_found);
             row.settled_trim_deg =

@@ -91,12 +91,16 @@ fn chart(
         .filter(|r| r.porpoising == Some(true))
         .filter_map(|r| (q.model)(r).map(|y| (r.v_over_sqrt_l, y)))
         .collect();
+    let knots =
+        |r: Option<&CalmRow>| r.map_or(f64::NAN, |r| crate::units::knots_from_m_s(r.speed_m_s));
     let mut c = Chart::new(
         format!(
-            "{}: {} ({})",
+            "{}: {} ({}), {:.1}–{:.1} kn, calm water",
             q.what,
             case.name,
-            particulars_label(particulars)
+            particulars_label(particulars),
+            knots(rows.first()),
+            knots(rows.last())
         ),
         format!("V/√L (kn/√ft); {}", hull_line(case)),
         q.y_label,

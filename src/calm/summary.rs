@@ -14,12 +14,25 @@ use serde::Serialize;
 pub struct LowestPorpoising {
     pub v_over_sqrt_l: f64,
     pub speed_m_s: f64,
+    pub speed_kn: f64,
     pub verdict: Verdict,
     pub pitch_double_amplitude_deg: Option<f64>,
     pub period_s: Option<f64>,
     /// The next lower swept speed (V/√L), which does not porpoise; `None` if it is the lowest
     /// swept speed. The onset lies between the two.
     pub next_lower_v_over_sqrt_l: Option<f64>,
+}
+
+/// One speed's calm resistance: R_T in N and kN, R_T/Δ, effective power R_T U in kW and hp.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct CalmResistance {
+    pub v_over_sqrt_l: f64,
+    pub speed_kn: f64,
+    pub resistance_n: Option<f64>,
+    pub resistance_kn: Option<f64>,
+    pub resistance_over_weight: Option<f64>,
+    pub effective_power_kw: Option<f64>,
+    pub effective_power_hp: Option<f64>,
 }
 
 /// Porpoising settings in user units.
@@ -55,6 +68,9 @@ pub struct CalmSummary {
     pub particulars: String,
     pub speed_range: SpeedRange,
     pub speeds_m_s: Vec<f64>,
+    pub speeds_kn: Vec<f64>,
+    /// Per speed: the model's calm resistance in design units (absent where it has none).
+    pub resistance: Vec<CalmResistance>,
     pub numerics: Numerics,
     pub porpoising: PorpoisingSettingsOut,
     /// The hull floating at rest: the datum of the CG rise (depth of G, m; trim, deg).
@@ -94,6 +110,20 @@ impl CalmSummary {
             particulars: i.particulars.to_owned(),
             speed_range: i.range,
             speeds_m_s: sweep.rows.iter().map(|r| r.speed_m_s).collect(),
+            speeds_kn: sweep.rows.iter().map(|r| r.speed_kn).collect(),
+            resistance: sweep
+                .rows
+                .iter()
+                .map(|r| CalmResistance {
+                    v_over_sqrt_l: r.v_over_sqrt_l,
+                    speed_kn: r.speed_kn,
+                    resistance_n: r.resistance_n,
+                    resistance_kn: r.resistance_kn,
+                    resistance_over_weight: r.resistance_over_weight,
+                    effective_power_kw: r.effective_power_kw,
+                    effective_power_hp: r.effective_power_hp,
+                })
+                .collect(),
             numerics: i.case.numerics,
             porpoising: i.settings.into(),
             rest_cg_depth_m: sweep.rest.heave_m,
@@ -135,6 +165,7 @@ fn lowest(sweep: &CalmSweep) -> Option<LowestPorpoising> {
     Some(LowestPorpoising {
         v_over_sqrt_l: r.v_over_sqrt_l,
         speed_m_s: r.speed_m_s,
+        speed_kn: r.speed_kn,
         verdict: r.verdict.unwrap_or(Verdict::Diverged),
         pitch_double_amplitude_deg: r.pitch_double_amplitude_deg,
         period_s: r.porpoising_period_s,

@@ -2,9 +2,9 @@
 //! porpoising verdict at every speed; writes calm.csv, the trim/rise/resistance plots and
 //! summary.json.
 
-use super::case_args::CaseArgs;
+use super::case_args::{CaseArgs, CaseSource, resolve_checked};
 use anyhow::Result;
-use clap::Args;
+use clap::{ArgGroup, Args};
 use planing::calm::measured;
 use planing::calm::plots::{charts, particulars_label, write_plots};
 use planing::calm::porpoising::PorpoisingSettings;
@@ -14,24 +14,69 @@ use planing::calm::{CalmRow, sweep};
 use planing::io::case::CaseError;
 use planing::io::output::{create_dir, write_csv, write_json};
 use planing::io::presets;
+use planing::plausibility::Scope;
 use std::path::PathBuf;
 use std::time::Instant;
 
 /// Default simulated time of each speed's calm march (s).
 const DEFAULT_MARCH_S: f64 = 20.0;
 
+/// The case of a calm sweep: a case file or a preset and its numerics. No speed (the sweep
+/// gives the speeds) and no wave (calm sweeps run in calm water), so `calm --help` offers only
+/// what calm accepts.
+#[derive(Args, Debug, Clone)]
+#[command(group(ArgGroup::new("calm_case").args(["case", "preset"]).required(true)))]
+pub struct CalmCase {
+    /// Case file (TOML); see examples/. Its [speed] is replaced by --speeds, its [wave] ignored.
+    #[arg(value_name = "CASE.toml")]
+    pub case: Option<PathBuf>,
+    /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m (seed Table 1),
+    /// fridsma-a-r1275, fridsma-b-r1275 (Fridsma's own particulars).
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// Time step (s).
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
+    pub dt: Option<f64>,
+    /// Number of stations.
+    #[arg(long, value_name = "N")]
+    pub sections: Option<usize>,
+    /// Integrator: pce, pca, rk4, rkm, rkf, dopri (adaptive).
+    #[arg(long, value_name = "NAME")]
+    pub integrator: Option<String>,
+    /// Simulated time of each speed's calm march (s); default 20.
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
+    pub duration: Option<f64>,
+}
+
+impl CalmCase {
+    /// The shared case arguments, without speed or wave.
+    pub fn case_args(&self) -> CaseArgs {
+        CaseArgs {
+            source: CaseSource {
+                case: self.case.clone(),
+                preset: self.preset.clone(),
+                speed_m_s: None,
+                speed_kn: None,
+                v_over_sqrt_l: None,
+            },
+            h_over_b: None,
+            lambda_over_l: None,
+            dt: self.dt,
+            sections: self.sections,
+            integrator: self.integrator.clone(),
+            duration: self.duration,
+        }
+    }
+}
+
 #[derive(Args, Debug)]
+#[command(group(ArgGroup::new("speed_range").args(["speeds", "speeds_m_s"]).required(true)))]
 pub struct CalmArgs {
     #[command(flatten)]
-    pub case: CaseArgs,
+    pub case: CalmCase,
     /// Speeds as Fridsma's V/√L (knots/√feet): FROM:TO:STEP, e.g. 4:6:0.5 (TO included when
     /// it is a whole number of steps).
-    #[arg(
-        long,
-        value_name = "FROM:TO:STEP",
-        required_unless_present = "speeds_m_s",
-        conflicts_with = "speeds_m_s"
-    )]
+    #[arg(long, value_name = "FROM:TO:STEP")]
     pub speeds: Option<String>,
     /// Speeds in m/s: FROM:TO:STEP.
     #[arg(long, value_name = "FROM:TO:STEP")]
@@ -73,23 +118,7 @@ fn invalid(field: &str, value: impl ToString, allowed: impl ToString) -> CaseErr
 
 pub fn run(args: &CalmArgs) -> Result<()> {
     let clock = Instant::now();
-    let c = &args.case;
-    if c.source.speed_m_s.is_some() || c.source.v_over_sqrt_l.is_some() {
-        return Err(invalid(
-            "--speed-m-s/--v-over-sqrt-l",
-            "given",
-            "not with calm: give the speeds with --speeds or --speeds-m-s",
-        )
-        .into());
-    }
-    if c.h_over_b.is_some() || c.lambda_over_l.is_some() {
-        return Err(invalid(
-            "--h-over-b/--lambda-over-l",
-            "given",
-            "not with calm: calm sweeps run in calm water",
-        )
-        .into());
-    }
+    let c = &args.case.case_args();
     let (text, unit, flag) = match (&args.speeds, &args.speeds_m_s) {
         (Some(t), _) => (t, SpeedUnit::VOverSqrtL, "--speeds"),
         (None, Some(t)) => (t, SpeedUnit::MetresPerSecond, "--speeds-m-s"),
@@ -104,7 +133,14 @@ pub fn run(args: &CalmArgs) -> Result<()> {
         warnings.push("the case's [wave] is ignored: calm sweeps run in calm water".to_owned());
     }
     let duration_s = *file.numerics.duration_s.get_or_insert(DEFAULT_MARCH_S);
-    let case = file.resolve()?;
+    // The speeds are the sweep's own: the case's [speed] is not checked.
+    let case = resolve_checked(
+        &file,
+        Scope {
+            speed: false,
+            wave: false,
+        },
+    )?;
     let settings = PorpoisingSettings {
         duration_s,
         transient_s: args.transient.unwrap_or(0.5 * duration_s),
@@ -207,9 +243,10 @@ pub fn run(args: &CalmArgs) -> Result<()> {
     print_table(&case.name, particulars, &result.rows);
     match &summary.lowest_porpoising {
         Some(l) => println!(
-            "lowest porpoising speed: V/√L {:.2} ({:.3} m/s), {:?}{}{}",
+            "lowest porpoising speed: V/√L {:.2} ({:.3} m/s, {:.2} kn), {:?}{}{}",
             l.v_over_sqrt_l,
             l.speed_m_s,
+            planing::units::knots_from_m_s(l.speed_m_s),
             l.verdict,
             l.pitch_double_amplitude_deg
                 .map(|d| format!(", pitch double amplitude {d:.3}°"))
@@ -241,17 +278,31 @@ fn cell(x: Option<f64>, digits: usize) -> String {
 fn print_table(name: &str, particulars: &str, rows: &[CalmRow]) {
     println!("{name} ({}), calm water:", particulars_label(particulars));
     println!(
-        "{:>6} {:>7} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>5} | verdict (pitch DA deg, period s)",
-        "V/√L", "U m/s", "trim°", "rise/B", "R_T/Δ", "S trim°", "S rise/B", "S R_T/Δ", "S ok"
+        "{:>6} {:>7} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>5} | verdict (pitch DA deg, period s)",
+        "V/√L",
+        "U m/s",
+        "kn",
+        "trim°",
+        "rise/B",
+        "R_T/Δ",
+        "R_T kN",
+        "P_E kW",
+        "S trim°",
+        "S rise/B",
+        "S R_T/Δ",
+        "S ok"
     );
     for r in rows {
         println!(
-            "{:>6.2} {:>7.3} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>5} | {}{}",
+            "{:>6.2} {:>7.3} {:>6.2} {:>8} {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>5} | {}{}",
             r.v_over_sqrt_l,
             r.speed_m_s,
+            r.speed_kn,
             cell(r.trim_deg, 3),
             cell(r.cg_rise_over_beam, 4),
             cell(r.resistance_over_weight, 4),
+            cell(r.resistance_kn, 3),
+            cell(r.effective_power_kw, 2),
             cell(r.savitsky_trim_deg, 3),
             cell(r.savitsky_cg_rise_over_beam, 4),
             cell(r.savitsky_resistance_over_weight, 4),

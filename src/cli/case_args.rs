@@ -1,22 +1,20 @@
 //! The case a subcommand runs: a case file or a preset, with command-line overrides.
 
 use anyhow::Result;
-use clap::Args;
+use clap::{ArgGroup, Args};
 use planing::integrate::Scheme;
-use planing::io::case::{CaseError, CaseFile, SpeedSpec};
+use planing::io::case::{Case, CaseError, CaseFile, SpeedSpec};
 use planing::io::presets;
+use planing::plausibility::{Scope, require_plausible};
 use std::path::PathBuf;
 
 /// Which case: a case file or a preset, and its forward speed. Shared by every subcommand
 /// (flattened into [`CaseArgs`] and the study commands' own argument structs).
 #[derive(Args, Debug, Clone)]
+#[command(group(ArgGroup::new("case_or_preset").args(["case", "preset"]).required(true)))]
 pub struct CaseSource {
     /// Case file (TOML); see examples/.
-    #[arg(
-        value_name = "CASE.toml",
-        required_unless_present = "preset",
-        conflicts_with = "preset"
-    )]
+    #[arg(value_name = "CASE.toml")]
     pub case: Option<PathBuf>,
     /// A built-in case: fridsma-a, fridsma-b, fridsma-j, fridsma-m (seed Table 1),
     /// fridsma-a-r1275, fridsma-b-r1275 (Fridsma's own particulars).
@@ -27,9 +25,17 @@ pub struct CaseSource {
         long,
         allow_negative_numbers = true,
         value_name = "M_S",
-        conflicts_with = "v_over_sqrt_l"
+        conflicts_with_all = ["v_over_sqrt_l", "speed_kn"]
     )]
     pub speed_m_s: Option<f64>,
+    /// Forward speed in knots, replacing the case's [speed].
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "KN",
+        conflicts_with = "v_over_sqrt_l"
+    )]
+    pub speed_kn: Option<f64>,
     /// Forward speed as V/√L (knots/√feet), replacing the case's [speed].
     #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
     pub v_over_sqrt_l: Option<f64>,
@@ -46,6 +52,12 @@ impl CaseSource {
         if let Some(v) = self.speed_m_s {
             f.speed = SpeedSpec {
                 speed_m_s: Some(v),
+                ..SpeedSpec::default()
+            };
+        }
+        if let Some(v) = self.speed_kn {
+            f.speed = SpeedSpec {
+                speed_kn: Some(v),
                 ..SpeedSpec::default()
             };
         }
@@ -128,4 +140,15 @@ impl CaseArgs {
         }
         Ok(f)
     }
+}
+
+/// Validate `file` and check it against the ranges of real planing craft
+/// ([`planing::plausibility`]): warnings are printed, a far-out value (a likely unit slip) is an
+/// error (exit code 2). Every subcommand resolves its case through this.
+pub fn resolve_checked(file: &CaseFile, scope: Scope) -> Result<Case> {
+    let case = file.resolve()?;
+    for w in require_plausible(file, &case, scope)? {
+        eprintln!("warning: {w}");
+    }
+    Ok(case)
 }

@@ -2,12 +2,15 @@
 //! time steps (Figs 5, 6, 10–12 and Table 2), run in parallel with a progress bar and a
 //! resumable journal.
 
+use super::case_args::resolve_checked;
 use super::study_args::StudyCaseArgs;
 use anyhow::{Context, Result};
 use clap::Args;
 use planing::integrate::Scheme;
 use planing::io::case::{CaseError, CaseFile, QuadratureKind};
 use planing::io::output::{create_dir, write_csv, write_json, write_text};
+use planing::plausibility::Scope;
+use planing::run::plot::conditions_short;
 use planing::sweep::{self, Outcome};
 use planing::verify::converge::{self, ConvergeJob, ConvergeStudy, cost_table, rao_cost};
 use planing::verify::grid::{StudyError, StudyWindow, record_run};
@@ -123,7 +126,7 @@ pub fn run(args: &ConvergeArgs) -> Result<()> {
     if let Some(dt) = args.dt.iter().find(|&&dt| !(dt > 0.0 && dt.is_finite())) {
         return Err(invalid("--dt", dt, "finite steps > 0 (s)").into());
     }
-    let base = file.resolve()?;
+    let base = resolve_checked(&file, Scope::ALL)?;
     let grid_dt = args.dt.iter().copied().fold(f64::NAN, f64::max);
     let window = StudyWindow::new(&base, grid_dt).map_err(|e| match e {
         StudyError::Invalid {
@@ -223,7 +226,12 @@ pub fn run(args: &ConvergeArgs) -> Result<()> {
     };
     write_json(&out.join("converge_summary.json"), &study)?;
     let reference_name = reference.map_or("rk4", |k| rows[k].integrator.as_str());
-    converge_figures(&rows, reference_name, &base.name, &out)?;
+    converge_figures(
+        &rows,
+        reference_name,
+        &format!("{} ({})", base.name, conditions_short(&base)),
+        &out,
+    )?;
 
     println!(
         "{}: {} runs ({} failed), {quadrature} quadrature, window {:.3}–{:.3} s on a {} s grid",

@@ -1,10 +1,11 @@
 //! `planing rao`: a case over a grid of regular waves; rao.csv and the seed's Figs 16–19 plot.
 
-use super::case_args::{CaseArgs, CaseSource};
+use super::case_args::{CaseArgs, CaseSource, resolve_checked};
 use anyhow::Result;
 use clap::Args;
 use planing::io::output::{create_dir, write_csv};
 use planing::io::plot::Figure as _;
+use planing::plausibility::Scope;
 use planing::rao::grid::parse_list;
 use planing::rao::plot::{Curve, rao_panel};
 use planing::rao::{RaoError, RaoStudy, RaoSweep, run_study};
@@ -28,7 +29,7 @@ pub struct RaoArgs {
     /// Number of stations.
     #[arg(long, value_name = "N")]
     pub sections: Option<usize>,
-    /// Integrator: pce, pca, rk4, rkm, rkf.
+    /// Integrator: pce, pca, rk4, rkm, rkf, dopri (adaptive).
     #[arg(long, value_name = "NAME")]
     pub integrator: Option<String>,
     /// Maximum simulated duration of each run (s); runs stop earlier once steady.
@@ -54,6 +55,14 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         duration: args.duration,
     };
     let file = case_args.case_file()?;
+    // The hull, water and speed before the grid (each point's wave is the grid's own).
+    resolve_checked(
+        &file,
+        Scope {
+            speed: true,
+            wave: false,
+        },
+    )?;
     let study = RaoStudy {
         label: file.name.clone().unwrap_or_else(|| "case".to_owned()),
         lambda_over_l: parse_list("--lambda-over-l", &args.lambda_over_l)?,
@@ -91,7 +100,10 @@ fn write_plot(sweep: &RaoSweep, out: &std::path::Path) -> Result<()> {
     let curves: Vec<Curve> = heights
         .iter()
         .map(|&h| Curve {
-            label: format!("present, H/B {h:.3}"),
+            label: format!(
+                "present, H/B {h:.3} (H {:.3} m)",
+                h * sweep.case.hull.beam_m
+            ),
             rows: sweep
                 .rows
                 .iter()
@@ -107,10 +119,12 @@ fn write_plot(sweep: &RaoSweep, out: &std::path::Path) -> Result<()> {
         _ => (Vec::new(), Vec::new()),
     };
     let title = format!(
-        "{}: β {:.0}°, V/√L {:.2}{}",
+        "{}: β {:.0}°, {:.1} kn (V/√L {:.2}), λ/L over L = {:.2} m{}",
         sweep.label,
         sweep.case.hull.deadrise_rad.to_degrees(),
+        planing::units::knots_from_m_s(sweep.case.speed_m_s),
         sweep.case.v_over_sqrt_l(),
+        sweep.case.hull.length_m,
         model.map_or(String::new(), |m| format!(
             ", data: Fridsma model {m} (H/B 0.111)"
         ))

@@ -1,11 +1,14 @@
 //! `planing run`: one case, written to history.csv and summary.json.
 
-use super::case_args::CaseArgs;
+use super::case_args::{CaseArgs, resolve_checked};
 use anyhow::Result;
 use clap::Args;
 use planing::diagnostics::{check_case, require_steady};
 use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::plot::Figure as _;
 use planing::io::summary::RunSummary;
+use planing::plausibility::Scope;
+use planing::run::plot::history_figure;
 use planing::run::run_case;
 use planing::strip::quadrature::QuadratureChoice;
 use std::path::PathBuf;
@@ -25,7 +28,7 @@ pub struct RunArgs {
 
 pub fn run(args: &RunArgs) -> Result<()> {
     let file = args.case.case_file()?;
-    let case = file.resolve()?;
+    let case = resolve_checked(&file, Scope::ALL)?;
     for w in check_case(&case) {
         eprintln!("warning: {w}");
     }
@@ -37,55 +40,66 @@ pub fn run(args: &RunArgs) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&case.name));
+    let summary = RunSummary::new(&file, &result);
+    let bad = summary.non_finite(&result.history);
+    if !bad.is_empty() {
+        anyhow::bail!(
+            "the run produced non-finite results ({}); nothing written",
+            bad.join(", ")
+        );
+    }
     create_dir(&out)?;
     write_csv(&out.join("history.csv"), &result.history)?;
-    let summary = RunSummary::new(&file, &result);
     write_json(&out.join("summary.json"), &summary)?;
+    history_figure(&result).write_svg_and_png(&out.join("run"))?;
     // The case's own warnings were printed before the run; the rest come from the run.
     for w in summary.warnings.iter().skip(check_case(&case).len()) {
         eprintln!("warning: {}", w.message);
     }
     print_summary(&summary);
-    println!("wrote {}", out.display());
+    println!(
+        "wrote {} (history.csv, summary.json, run.svg, run.png: the time history with the steady window marked)",
+        out.display()
+    );
     Ok(())
 }
 
 fn print_summary(s: &RunSummary) {
     let e = &s.equilibrium;
+    let r = &s.calm_resistance;
     println!(
-        "{}: U = {:.3} m/s (V/√L {:.2}, C_v {:.2}), {} {}, dt {} s",
+        "{}: U = {:.3} m/s = {:.2} kn (V/√L {:.2}, C_v {:.2}), {} {}, dt {} s",
         s.resolved.name,
-        s.resolved.speed_m_s,
+        s.speed_m_s,
+        s.speed_kn,
         s.v_over_sqrt_l,
         s.beam_froude,
         s.resolved.numerics.integrator,
         quadrature_label(&s.resolved.numerics.quadrature),
         s.resolved.numerics.dt_s
     );
+    // The attitude the run starts from is the answer: one trim, the other explained.
     println!(
-        "calm water: trim {:.3}°, CG rise {:.4} m ({:.3} B), R_T/Δ {:.4} (pressure {:.4}, friction {:.4}), wetted keel {:.3} m",
-        e.trim_deg,
-        e.cg_rise_m,
-        e.cg_rise_over_beam,
-        e.resistance_over_weight,
+        "calm water: trim {:.3}°, CG rise {:.4} m ({:.3} B), wetted keel {:.3} m",
+        e.trim_deg, e.cg_rise_m, e.cg_rise_over_beam, e.wetted_keel_m
+    );
+    println!(
+        "resistance R_T {:.2} kN ({:.0} N), R_T/Δ {:.4} (pressure {:.4}, friction {:.4}), effective power R_T·U {:.1} kW ({:.1} hp)",
+        r.resistance_kn,
+        r.resistance_n,
+        r.resistance_over_weight,
         e.pressure_resistance_over_weight,
         e.friction_resistance_over_weight,
-        e.wetted_keel_m
+        r.effective_power_kw,
+        r.effective_power_hp
     );
-    if e.stable {
+    if let Some(first) = e.first_root_trim_deg {
         println!(
-            "stable: the calm run settles at trim {:.3}°",
-            e.settled_trim_deg
-        );
-    } else {
-        println!(
-            "UNSTABLE: the calm run porpoises, pitch double amplitude {:.3}°{}",
-            e.pitch_double_amplitude_deg,
-            e.oscillation_period_s
-                .map(|p| format!(", period {p:.3} s"))
-                .unwrap_or_default()
+            "  (the moment balance has another root at trim {first:.3}°; the calm run leaves it for the {:.3}° reported here)",
+            e.trim_deg
         );
     }
+    println!("{}", verdict_line(e));
     if let Some(r) = &s.response {
         println!(
             "waves: heave RAO {:.3}, pitch RAO {:.3}, CG accel {:.3} g, bow accel {:.3} g (mean upward peaks over {} cycles)",
@@ -108,6 +122,39 @@ fn print_summary(s: &RunSummary) {
         "{} steps, {} rhs evaluations, {:.3} s wall",
         s.steps, s.rhs_evaluations, s.wall_time_s
     );
+}
+
+/// Settled trims closer than this to the steady attitude are the same number to print (deg).
+const SAME_TRIM_DEG: f64 = 5e-4;
+
+/// One line on the calm march from the steady attitude: it settles there (no second trim, no
+/// period), settles elsewhere (said in one line), porpoises (with its period), has not settled
+/// within the march (too few cycles to judge: never called porpoising), or diverged.
+fn verdict_line(e: &planing::run::EquilibriumReport) -> String {
+    use planing::equilibrium::Verdict;
+    let period = e
+        .oscillation_period_s
+        .map(|p| format!(", period {p:.3} s"))
+        .unwrap_or_default();
+    match e.verdict {
+        Verdict::Settles if (e.settled_trim_deg - e.trim_deg).abs() <= SAME_TRIM_DEG => {
+            "stable: the calm run settles at this attitude".to_owned()
+        }
+        Verdict::Settles => format!(
+            "stable: the calm run settles at trim {:.3}° ({:+.3}° from the steady attitude above, the end of its 20 s march)",
+            e.settled_trim_deg,
+            e.settled_trim_deg - e.trim_deg
+        ),
+        Verdict::Porpoises => format!(
+            "UNSTABLE: the calm run porpoises about trim {:.3}°, pitch double amplitude {:.3}°{period}",
+            e.settled_trim_deg, e.pitch_double_amplitude_deg
+        ),
+        Verdict::Unsettled => format!(
+            "NOT SETTLED: the calm run still moves after its march (pitch double amplitude {:.3}°), too few cycles to judge whether it porpoises",
+            e.pitch_double_amplitude_deg
+        ),
+        Verdict::Diverged => "UNSTABLE: the calm run diverged".to_owned(),
+    }
 }
 
 /// "100 stations" for uniform strips, "Gauss–Legendre, 10 nodes per wetted piece" otherwise.

@@ -2,17 +2,20 @@
 //! integrals C_A … C_R there, and the force-convergence study over sections (Figs 7–8) for the
 //! uniform strips and the Gauss rule.
 
-use super::case_args::CaseArgs;
+use super::case_args::{CaseArgs, resolve_checked};
 use anyhow::Result;
 use clap::Args;
 use planing::dynamics::State;
 use planing::io::output::{create_dir, write_csv, write_json};
+use planing::plausibility::Scope;
+use planing::run::plot::conditions_short;
 use planing::strip::{ForceIntegrals, QuadratureChoice};
 use planing::verify::plots::{distribution_figures, force_convergence_figure};
 use planing::verify::sections::{
     DistributionRow, ForceConvergenceRow, captive_trajectory, distribution_rows, force_convergence,
     model_with, sections_needed, state_at, trajectory,
 };
+use planing::waves::Wave;
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -24,7 +27,10 @@ const SAMPLES_PER_PERIOD: usize = 100;
 pub struct SectionsArgs {
     #[command(flatten)]
     pub case: CaseArgs,
-    /// Instant (s into the run) of the distribution [default: the calm running attitude].
+    /// Instant (s into the run) of the distribution [default: in calm water the running
+    /// attitude (t = 0); in waves the instant of peak total vertical force over the force
+    /// study's states (the run's last two encounter periods), where the hull is entering the
+    /// water and ṁ_a is not zero].
     #[arg(long, value_name = "T")]
     pub at: Option<f64>,
     /// Uniform section counts compared in the added-mass figure (seed Fig. 9).
@@ -97,7 +103,7 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
     // The trajectory is the case's run over its whole duration (no steady-state stop; without
     // a duration, the ramp plus 20 encounter periods).
     file.numerics.steady_cycles = 0;
-    let case = file.resolve()?;
+    let case = resolve_checked(&file, Scope::ALL)?;
     for (field, list) in [
         ("--compare", &args.compare),
         ("--force-sections", &args.force_sections),
@@ -123,16 +129,8 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-sections", case.name)));
-    let (t, y) = state_at(&case, args.at)?;
     let own_choice = case.numerics.quadrature;
     let own_model = model_with(&case, own_choice);
-    let own = distribution_rows(&own_model, own_choice, t, &y);
-    let mut compare: Vec<DistributionRow> = Vec::new();
-    for &n in &args.compare {
-        let c = QuadratureChoice::Uniform { sections: n };
-        compare.extend(distribution_rows(&model_with(&case, c), c, t, &y));
-    }
-    let e = own_model.evaluate(t, &y);
     let captive = || captive_trajectory(&case, TRAJECTORY_PERIODS, SAMPLES_PER_PERIOD);
     let (traj, traj_kind) = match args.trajectory.as_str() {
         "captive" => (captive()?, "captive".to_owned()),
@@ -152,6 +150,19 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
             .into());
         }
     };
+    let (t, y) = match (args.at, case.wave) {
+        (None, Wave::Regular(_)) => {
+            peak_force_instant(&own_model, &traj).map_or_else(|| state_at(&case, None), Ok)?
+        }
+        (at, _) => state_at(&case, at)?,
+    };
+    let own = distribution_rows(&own_model, own_choice, t, &y);
+    let mut compare: Vec<DistributionRow> = Vec::new();
+    for &n in &args.compare {
+        let c = QuadratureChoice::Uniform { sections: n };
+        compare.extend(distribution_rows(&model_with(&case, c), c, t, &y));
+    }
+    let e = own_model.evaluate(t, &y);
     let uniform: Vec<usize> = if args.force_sections.is_empty() {
         (1..=25).map(|k| 40 * k).collect()
     } else {
@@ -192,8 +203,9 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
     write_csv(&out.join("sections_compare.csv"), &compare)?;
     write_csv(&out.join("force_convergence.csv"), &rows)?;
     write_json(&out.join("sections_summary.json"), &summary)?;
-    distribution_figures(&own, &compare, &case.name, &out)?;
-    force_convergence_figure(&rows, &case.name, &out)?;
+    let title = format!("{}, t {t:.3} s", conditions_short(&case));
+    distribution_figures(&own, &compare, &title, &out)?;
+    force_convergence_figure(&rows, &title, &out)?;
 
     let ig = &summary.integrals;
     println!(
@@ -245,4 +257,21 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
     }
     println!("wrote {}", out.display());
     Ok(())
+}
+
+/// The state of `traj` with the largest total vertical hydrodynamic force
+/// `cosθ (F_h + F_cfd) + F_b`: the default instant of a wave case's distribution.
+fn peak_force_instant(
+    model: &planing::dynamics::PlaningModel,
+    traj: &[(f64, State)],
+) -> Option<(f64, State)> {
+    traj.iter()
+        .map(|&(t, y)| {
+            let e = model.evaluate(t, &y);
+            let f = y[1].cos() * (e.f_h_n + e.integrals.f_cfd_n) + e.integrals.f_b_n;
+            (f, t, y)
+        })
+        .filter(|(f, _, _)| f.is_finite())
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, t, y)| (t, y))
 }

@@ -78,12 +78,15 @@ pub struct HullSpec {
     pub gyradius_m: f64,
 }
 
-/// `[speed]`: exactly one of the three.
+/// `[speed]`: exactly one of the four.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpeedSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed_m_s: Option<f64>,
+    /// Speed in knots (1 kn = 1852 m/h).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_kn: Option<f64>,
     /// Fridsma's V/√L, V in knots and L in feet.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub v_over_sqrt_l: Option<f64>,
@@ -405,7 +408,21 @@ impl CaseFile {
         };
 
         let s = &self.speed;
+        let given = [s.speed_m_s, s.speed_kn, s.v_over_sqrt_l, s.beam_froude]
+            .iter()
+            .flatten()
+            .count();
         let speed_m_s = match (s.speed_m_s, s.v_over_sqrt_l, s.beam_froude) {
+            _ if given != 1 => {
+                return Err(CaseError::invalid(
+                    "speed",
+                    format!("{given} keys given"),
+                    "exactly one of speed_m_s, speed_kn, v_over_sqrt_l, beam_froude",
+                ));
+            }
+            _ if s.speed_kn.is_some() => {
+                positive("speed.speed_kn", s.speed_kn.unwrap_or_default())? * units::KNOT_M_S
+            }
             (Some(v), None, None) => positive("speed.speed_m_s", v)?,
             (None, Some(r), None) => {
                 units::speed_from_v_over_sqrt_l(positive("speed.v_over_sqrt_l", r)?, h.length_m)
@@ -418,18 +435,13 @@ impl CaseFile {
             _ => {
                 return Err(CaseError::invalid(
                     "speed",
-                    format!(
-                        "{} keys given",
-                        [s.speed_m_s, s.v_over_sqrt_l, s.beam_froude]
-                            .iter()
-                            .flatten()
-                            .count()
-                    ),
-                    "exactly one of speed_m_s, v_over_sqrt_l, beam_froude",
+                    format!("{given} keys given"),
+                    "exactly one of speed_m_s, speed_kn, v_over_sqrt_l, beam_froude",
                 ));
             }
         };
         let (speed_field, given_speed) = match (s.speed_m_s, s.v_over_sqrt_l) {
+            _ if s.speed_kn.is_some() => ("speed.speed_kn", s.speed_kn.unwrap_or_default()),
             (Some(v), _) => ("speed.speed_m_s", v),
             (None, Some(r)) => ("speed.v_over_sqrt_l", r),
             (None, None) => ("speed.beam_froude", s.beam_froude.unwrap_or(speed_m_s)),

@@ -4,7 +4,33 @@
 use super::case::{Case, CaseFile};
 use crate::diagnostics::{Diagnostic, check_run};
 use crate::run::{EquilibriumReport, Response, RunResult};
+use crate::units;
 use serde::Serialize;
+
+/// A calm-water resistance in the units a designer uses: R_T in N and kN, R_T/Δ, and the
+/// effective (towing) power `P_E = R_T U` in kW and mechanical horsepower (550 ft·lbf/s).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct DesignResistance {
+    pub resistance_n: f64,
+    pub resistance_kn: f64,
+    pub resistance_over_weight: f64,
+    pub effective_power_kw: f64,
+    pub effective_power_hp: f64,
+}
+
+impl DesignResistance {
+    /// From R_T (N), R_T/Δ and the speed U (m/s).
+    pub fn new(resistance_n: f64, resistance_over_weight: f64, speed_m_s: f64) -> Self {
+        let kw = units::effective_power_kw(resistance_n, speed_m_s);
+        Self {
+            resistance_n,
+            resistance_kn: resistance_n / 1000.0,
+            resistance_over_weight,
+            effective_power_kw: kw,
+            effective_power_hp: units::horsepower_from_kw(kw),
+        }
+    }
+}
 
 /// The summary of one run.
 #[derive(Clone, Debug, Serialize)]
@@ -14,8 +40,13 @@ pub struct RunSummary {
     pub case: CaseFile,
     /// The resolved case in SI units and radians.
     pub resolved: Case,
+    /// The speed in m/s and knots beside V/√L and C_v.
+    pub speed_m_s: f64,
+    pub speed_kn: f64,
     pub v_over_sqrt_l: f64,
     pub beam_froude: f64,
+    /// Calm-water resistance at the running attitude in design units.
+    pub calm_resistance: DesignResistance,
     pub equilibrium: EquilibriumReport,
     pub response: Option<Response>,
     pub wall_time_s: f64,
@@ -40,6 +71,13 @@ impl RunSummary {
             version: env!("CARGO_PKG_VERSION"),
             case: file.clone(),
             resolved: result.case.clone(),
+            speed_m_s: result.case.speed_m_s,
+            speed_kn: units::knots_from_m_s(result.case.speed_m_s),
+            calm_resistance: DesignResistance::new(
+                result.equilibrium.resistance_n,
+                result.equilibrium.resistance_over_weight,
+                result.case.speed_m_s,
+            ),
             v_over_sqrt_l: result.case.v_over_sqrt_l(),
             beam_froude: result.case.beam_froude(),
             equilibrium: result.equilibrium,
@@ -58,5 +96,78 @@ impl RunSummary {
                 .map(Diagnostic::from)
                 .collect(),
         }
+    }
+}
+
+impl RunSummary {
+    /// The names of the reported quantities that are not finite (infinite or NaN): a run with
+    /// any is an error, never a result (issue: "A run that produces inf or NaN anywhere is an
+    /// error"). Optional quantities that are absent are not checked.
+    pub fn non_finite(&self, history: &[crate::run::HistoryRow]) -> Vec<String> {
+        let e = &self.equilibrium;
+        let mut named: Vec<(&str, f64)> = vec![
+            ("speed_m_s", self.speed_m_s),
+            ("equilibrium.trim_deg", e.trim_deg),
+            ("equilibrium.heave_m", e.heave_m),
+            ("equilibrium.cg_rise_m", e.cg_rise_m),
+            ("equilibrium.resistance_n", e.resistance_n),
+            (
+                "equilibrium.resistance_over_weight",
+                e.resistance_over_weight,
+            ),
+            ("equilibrium.wetted_keel_m", e.wetted_keel_m),
+            ("equilibrium.rest_heave_m", e.rest_heave_m),
+            ("equilibrium.rest_trim_deg", e.rest_trim_deg),
+            (
+                "equilibrium.pitch_double_amplitude_deg",
+                e.pitch_double_amplitude_deg,
+            ),
+            (
+                "equilibrium.heave_double_amplitude_m",
+                e.heave_double_amplitude_m,
+            ),
+            ("equilibrium.settled_trim_deg", e.settled_trim_deg),
+            ("equilibrium.settled_heave_m", e.settled_heave_m),
+            (
+                "calm_resistance.effective_power_kw",
+                self.calm_resistance.effective_power_kw,
+            ),
+        ];
+        if let Some(p) = e.oscillation_period_s {
+            named.push(("equilibrium.oscillation_period_s", p));
+        }
+        if let Some(r) = &self.response {
+            named.extend([
+                ("response.heave_rao", r.heave_rao),
+                ("response.pitch_rao", r.pitch_rao),
+                ("response.cg_accel_g", r.cg_accel_g),
+                ("response.bow_accel_g", r.bow_accel_g),
+                ("response.cg_accel_highest_g", r.cg_accel_highest_g),
+                ("response.bow_accel_highest_g", r.bow_accel_highest_g),
+                ("response.heave_phase_deg", r.heave_phase_deg),
+                ("response.pitch_phase_deg", r.pitch_phase_deg),
+            ]);
+        }
+        let mut bad: Vec<String> = named
+            .into_iter()
+            .filter(|(_, v)| !v.is_finite())
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect();
+        if let Some(row) = history.iter().find(|r| {
+            ![
+                r.heave_m,
+                r.pitch_deg,
+                r.cg_accel_g,
+                r.bow_accel_g,
+                r.wave_at_cg_m,
+                r.resistance_n,
+                r.wetted_keel_m,
+            ]
+            .iter()
+            .all(|v| v.is_finite())
+        }) {
+            bad.push(format!("history at t = {} s", row.t_s));
+        }
+        bad
     }
 }

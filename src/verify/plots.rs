@@ -218,9 +218,7 @@ pub fn distribution_figures(
         .collect();
     Panel::new(charts, 1)
         .with_size(900, 2100)
-        .with_title(format!(
-            "{title}: sectional added mass and its terms (seed Fig. 9)"
-        ))
+        .with_title(format!("added mass and its terms (Fig. 9), {title}"))
         .write_svg_and_png(&dir.join("fig9_added_mass"))
 }
 

@@ -30,6 +30,7 @@ pub const KNOWN_FIELDS: &[&str] = &[
     "hull.gyradius_m",
     "speed",
     "speed.speed_m_s",
+    "speed.speed_kn",
     "speed.v_over_sqrt_l",
     "speed.beam_froude",
     "water.density_kg_m3",
