@@ -208,6 +208,16 @@ pub fn steady_criterion(case: &Case) -> Option<SteadyCriterion> {
 /// Run a case from its already computed calm condition (which must be `calm_condition(case)`
 /// or that of a case differing only in its wave). The wall time covers the march and analysis.
 pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunError> {
+    run_case_with_progress(case, calm, &|_| {})
+}
+
+/// [`run_case_with`], calling `progress` with the simulated time at every step (for a progress
+/// bar on a long march).
+pub fn run_case_with_progress(
+    case: &Case,
+    calm: CalmCondition,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<RunResult, RunError> {
     let clock = Clock::now();
     let (eq, report, stability) = calm;
     let mut model = model_of(case);
@@ -271,6 +281,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
             outside = Some(e);
             return ControlFlow::Break(());
         }
+        progress(s.t_s);
         signals.t_s.push(s.t_s);
         signals.heave_up_m.push(z_eq - y[HEAVE]);
         signals.pitch_rad.push(y[PITCH]);

@@ -53,7 +53,7 @@ const CALM: Sweep = Sweep {
         "0.0005",
     ],
     csv: "calm.csv",
-    journal: "calm-journal.jsonl",
+    journal: "calm.journal.jsonl",
     runs: 16,
     timing_columns: &[],
 };

@@ -106,7 +106,10 @@ pub struct CalmArgs {
 /// File names inside the output directory.
 const CSV_NAME: &str = "calm.csv";
 const SUMMARY_NAME: &str = "summary.json";
-const JOURNAL_NAME: &str = "calm-journal.jsonl";
+/// `<sweep>.journal.jsonl`, as rao, converge and validate name theirs.
+const JOURNAL_NAME: &str = "calm.journal.jsonl";
+/// The name calm journals had before (read on --resume, renamed to [`JOURNAL_NAME`]).
+const OLD_JOURNAL_NAME: &str = "calm-journal.jsonl";
 
 fn invalid(field: &str, value: impl ToString, allowed: impl ToString) -> CaseError {
     CaseError::Invalid {
@@ -186,6 +189,15 @@ pub fn run(args: &CalmArgs) -> Result<()> {
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-calm", case.name)));
     create_dir(&out)?;
     let journal = out.join(JOURNAL_NAME);
+    let old_journal = out.join(OLD_JOURNAL_NAME);
+    if args.resume && !journal.exists() && old_journal.exists() {
+        std::fs::rename(&old_journal, &journal)?;
+        eprintln!(
+            "note: renamed the journal {} to {} (the name every sweep's journal now has)",
+            old_journal.display(),
+            journal.display()
+        );
+    }
     let resumed = args.resume && journal.exists();
     let result = sweep(
         &case,

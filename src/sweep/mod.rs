@@ -122,6 +122,12 @@ where
     let todo: Vec<usize> = (0..jobs.len())
         .filter(|&i| !done.contains_key(&key(&jobs[i])))
         .collect();
+    if let (true, Some(p)) = (resume, journal_path) {
+        eprintln!(
+            "note: {}",
+            resume_note(&p.display().to_string(), done.len(), jobs.len(), todo.len())
+        );
+    }
     let bar = progress_bar(todo.len() as u64, what);
     let fresh: Vec<(usize, Option<Outcome<T>>)> = todo
         .par_iter()
@@ -165,9 +171,44 @@ where
         .collect())
 }
 
+/// What a resume reuses and what it redoes: `recorded` runs in the journal, `jobs` in the
+/// sweep, `todo` of them not found there. Records matching no job were made with other
+/// settings (their keys name the case, numerics and options), so the journal does not match.
+pub fn resume_note(journal: &str, recorded: usize, jobs: usize, todo: usize) -> String {
+    let reused = jobs - todo;
+    let stale = recorded.saturating_sub(reused);
+    if recorded == 0 {
+        format!("--resume: the journal {journal} holds no finished run; running all {jobs}")
+    } else if stale > 0 {
+        format!(
+            "--resume: the journal {journal} does not match this sweep's settings for {stale} of its {recorded} runs (made with another case, numerics or options), which are not reused; reusing {reused} of {jobs} runs, redoing {todo}"
+        )
+    } else {
+        format!(
+            "--resume: reusing {reused} of {jobs} runs from the journal {journal}, running the {todo} missing"
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The note counts what a resume reuses, redoes and why.
+    #[test]
+    fn resume_note_says_what_is_reused_and_redone() {
+        let n = resume_note("j", 5, 5, 5);
+        assert!(
+            n.contains("does not match") && n.contains("redoing 5"),
+            "{n}"
+        );
+        let n = resume_note("j", 3, 5, 2);
+        assert!(
+            n.contains("reusing 3 of 5") && n.contains("2 missing"),
+            "{n}"
+        );
+        assert!(resume_note("j", 0, 4, 4).contains("running all 4"));
+    }
 
     #[test]
     fn results_in_job_order_and_resume_skips_finished() {

@@ -156,7 +156,7 @@ pub fn fridsma_particulars(model: &str) -> Option<CaseFile> {
         "fridsma-b"
     })
     .ok()?;
-    f.name = Some(format!("fridsma-{}-own", model.to_lowercase()));
+    f.name = Some(format!("fridsma-{}-r1275", model.to_lowercase()));
     f.hull = HullSpec {
         length_m,
         beam_m,

@@ -102,19 +102,53 @@ pub fn html(v: &Validation, command: &str) -> Result<String, PlotError> {
     Ok(h)
 }
 
+/// A quantity is flagged "far from the data" when its mean relative error exceeds this
+/// (percent)... The rule was fixed before the runs were looked at, and is the same for every
+/// quantity, calm or wave.
+pub const FAR_RELATIVE_PCT: f64 = 25.0;
+/// ... or, for an acceleration, when its mean absolute error exceeds this (g): four times the
+/// 0.05 g the accelerations are digitised to (data/ headers).
+pub const FAR_ACCEL_G: f64 = 0.1;
+
+/// The rule in words, for the report.
+fn far_rule() -> String {
+    format!(
+        "mean relative error above {FAR_RELATIVE_PCT:.0} %, or for an acceleration a mean absolute error above {FAR_ACCEL_G} g"
+    )
+}
+
+/// Whether a compared quantity is far from its reference by the fixed rule.
+pub fn is_far(quantity: &str, mean_abs_error: f64, mean_rel_error_pct: f64) -> bool {
+    let accel = quantity.contains("accel") || quantity.contains(" g");
+    mean_rel_error_pct > FAR_RELATIVE_PCT || (accel && mean_abs_error > FAR_ACCEL_G)
+}
+
+/// One calm comparison as an error row: |present − Fridsma| and its relative size.
+fn calm_error(c: &super::errors::CalmComparison, computed: f64) -> (f64, f64) {
+    let e = (computed - c.fridsma).abs();
+    (e, 100.0 * e / c.fridsma.abs())
+}
+
 fn errors_section(h: &mut String, v: &Validation) {
-    h.push_str("<h2 id=\"errors\">Errors per quantity (H/B 0.111, over the λ/L of the data)</h2>\
+    let _ = write!(
+        h,
+        "<h2 id=\"errors\">Errors per quantity (regular waves H/B 0.111 over the λ/L of the data; calm water at Fridsma's speed)</h2>\
         <p class=\"note\">Error = computed − reference. MAE: mean absolute error; largest: the largest absolute \
-        error and the λ/L where it occurs; relative: mean |error|/|reference|. The last rows put Zarnick's own \
-        computation against Fridsma's measurement for scale. The data are third-party transcriptions of medium to \
-        low trust (see <a href=\"#data\">provenance</a>); the accelerations are digitised to 0.05 g.</p>\
+        error and the λ/L (waves) or V/√L (calm) where it occurs; relative: mean |error|/|reference|. Rows with \
+        Zarnick's own computation and with Savitsky (1964) put other predictions against Fridsma's measurement for \
+        scale. <b>Far from the data</b> (fixed before the runs): {}. The data are third-party transcriptions of \
+        medium to low trust (see <a href=\"#data\">provenance</a>); the accelerations are digitised to 0.05 g.</p>\
         <table><tr><th class=\"l\">computed</th><th class=\"l\">model</th><th class=\"l\">quantity</th>\
-        <th class=\"l\">against</th><th>points</th><th>MAE</th><th>largest</th><th>at λ/L</th><th>relative</th></tr>");
+        <th class=\"l\">against</th><th>points</th><th>MAE</th><th>largest</th><th>at λ/L or V/√L</th><th>relative</th>\
+        <th class=\"l\">far from the data</th></tr>",
+        far_rule()
+    );
+    let flag = |far: bool| if far { "<b>FAR</b>" } else { "" };
     for e in &v.wave_errors {
         let _ = write!(
             h,
             "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td>\
-             <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.0} %</td></tr>",
+             <td>{}</td><td>{}</td><td>{}</td><td>λ/L {}</td><td>{:.0} %</td><td class=\"l\">{}</td></tr>",
             escape(&e.study),
             e.model,
             e.quantity,
@@ -123,10 +157,53 @@ fn errors_section(h: &mut String, v: &Validation) {
             num(e.mean_abs_error, 3),
             num(e.max_abs_error, 3),
             num(e.max_at_lambda_over_l, 1),
-            e.mean_rel_error_pct
+            e.mean_rel_error_pct,
+            flag(is_far(e.quantity, e.mean_abs_error, e.mean_rel_error_pct))
         );
     }
+    for (label_of, pick) in [
+        (
+            (|c: &super::errors::CalmComparison| c.study.clone()) as fn(&_) -> String,
+            (|c: &super::errors::CalmComparison| c.present) as fn(&_) -> f64,
+        ),
+        (|_| "Savitsky (1964)".to_owned(), |c| c.savitsky),
+    ] {
+        for c in &v.calm_comparisons {
+            let (e, rel) = calm_error(c, pick(c));
+            let _ = write!(
+                h,
+                "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">calm {}</td><td class=\"l\">{FRIDSMA} calm</td>\
+                 <td>1</td><td>{}</td><td>{}</td><td>V/√L {}</td><td>{:.0} %</td><td class=\"l\">{}</td></tr>",
+                escape(&label_of(c)),
+                c.model,
+                c.quantity,
+                num(e, 3),
+                num(e, 3),
+                num(c.v_over_sqrt_l, 1),
+                rel,
+                flag(is_far(c.quantity, e, rel))
+            );
+        }
+    }
     h.push_str("</table>");
+}
+
+/// The paragraph beside a figure: which of its quantities are far from the data by the rule.
+fn far_note(h: &mut String, far: &[String]) {
+    if far.is_empty() {
+        let _ = write!(
+            h,
+            "<p class=\"note\">No quantity of this study is far from the data ({}).</p>",
+            far_rule()
+        );
+    } else {
+        let _ = write!(
+            h,
+            "<p><b>Far from the data</b> ({}): {}.</p>",
+            far_rule(),
+            escape(&far.join("; "))
+        );
+    }
 }
 
 fn svg(panel: &Panel) -> Result<String, PlotError> {
@@ -214,6 +291,25 @@ fn wave_section(h: &mut String, w: &WaveStudy, v: &Validation) -> Result<(), Plo
                     points, which could not be obtained, so only the present model is plotted.</p>");
     }
     h.push_str(&svg(&wave_panel(w, v))?);
+    let far: Vec<String> = v
+        .wave_errors
+        .iter()
+        .filter(|e| {
+            e.study == s.label && is_far(e.quantity, e.mean_abs_error, e.mean_rel_error_pct)
+        })
+        .map(|e| {
+            format!(
+                "{} against {}: mean relative error {:.0} %, MAE {}",
+                e.quantity,
+                e.reference,
+                e.mean_rel_error_pct,
+                num(e.mean_abs_error, 3)
+            )
+        })
+        .collect();
+    if w.data_model.is_some() {
+        far_note(h, &far);
+    }
     let data_at = |points: &[&WavePoint], l: f64, f: fn(&WavePoint) -> Option<f64>| {
         points
             .iter()
@@ -298,6 +394,27 @@ fn calm_section(h: &mut String, c: &CalmResult, v: &Validation) -> Result<(), Pl
     if c.rows.len() > 1 {
         h.push_str(&svg(&calm_panel(c, v))?);
     }
+    let far: Vec<String> = v
+        .calm_comparisons
+        .iter()
+        .filter(|k| k.study == c.study.label)
+        .filter_map(|k| {
+            let (e, rel) = calm_error(k, k.present);
+            is_far(k.quantity, e, rel).then(|| {
+                format!(
+                    "{} at V/√L {:.1}: {} against Fridsma's {} ({:.0} %)",
+                    k.quantity,
+                    k.v_over_sqrt_l,
+                    num(k.present, 3),
+                    num(k.fridsma, 3),
+                    rel
+                )
+            })
+        })
+        .collect();
+    if !c.data_models.is_empty() {
+        far_note(h, &far);
+    }
     calm_table(h, c);
     Ok(())
 }
@@ -353,7 +470,8 @@ pub fn calm_panel(c: &CalmResult, v: &Validation) -> Panel {
             chart
         })
         .collect();
-    Panel::new(charts, 3).with_title(format!("Calm water, {}", c.study.label))
+    // Two columns: each chart keeps its 640 px width, readable at the page's 1300 px.
+    Panel::new(charts, 2).with_title(format!("Calm water, {}", c.study.label))
 }
 
 fn calm_table(h: &mut String, c: &CalmResult) {
@@ -399,7 +517,7 @@ fn calm_table(h: &mut String, c: &CalmResult) {
 
 fn setup_section(h: &mut String, v: &Validation) {
     let n = &v.numerics;
-    let model = serde_json::to_string_pretty(&v.model).unwrap_or_default();
+    let model = options_table(&v.model);
     let _ = write!(
         h,
         "<h2 id=\"setup\">Model options and numerics</h2>\
@@ -413,7 +531,7 @@ fn setup_section(h: &mut String, v: &Validation) {
          <tr><th class=\"l\">wave height</th><td class=\"l\">H/B = {H_OVER_B}</td></tr>\
          <tr><th class=\"l\">wavelengths</th><td class=\"l\">λ/L = {:?} (Fridsma's-particulars runs: the data's λ/L only)</td></tr>\
          <tr><th class=\"l\">calm speeds</th><td class=\"l\">V/√L = {:?}</td></tr></table>\
-         <p>Model options (MODEL.md's defaults; every run uses these):</p><pre>{}</pre>",
+         <p>Model options (every run uses these; docs/case-files.md describes each):</p>{}",
         n.integrator,
         n.dt_s,
         n.sections,
@@ -423,8 +541,36 @@ fn setup_section(h: &mut String, v: &Validation) {
         crate::io::case::MAX_STEADY_PERIODS,
         super::wave_grid(n),
         n.v_over_sqrt_l,
-        escape(&model)
+        model
     );
+}
+
+/// The `[model]` options as a table: key, the value used, MODEL.md's default, and whether
+/// they differ.
+fn options_table(model: &crate::model::ModelOptions) -> String {
+    let used = serde_json::to_value(model).unwrap_or_default();
+    let default = serde_json::to_value(crate::model::ModelOptions::default()).unwrap_or_default();
+    let mut t = String::from(
+        "<table><tr><th class=\"l\">[model] key</th><th class=\"l\">value</th>\
+         <th class=\"l\">MODEL.md default</th></tr>",
+    );
+    if let Some(map) = used.as_object() {
+        let text = |v: &serde_json::Value| v.as_str().map_or_else(|| v.to_string(), str::to_owned);
+        for (k, val) in map {
+            let d = default.get(k).map(text).unwrap_or_default();
+            let shown = text(val);
+            let _ = write!(
+                t,
+                "<tr><td class=\"l\"><code>{}</code></td><td class=\"l\">{}{}</td><td class=\"l\">{}</td></tr>",
+                escape(k),
+                escape(&shown),
+                if shown == d { "" } else { " (changed)" },
+                escape(&d)
+            );
+        }
+    }
+    t.push_str("</table>");
+    t
 }
 
 fn data_section(h: &mut String, v: &Validation) {
