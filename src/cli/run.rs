@@ -144,7 +144,7 @@ fn verdict_line(e: &planing::run::EquilibriumReport) -> String {
             "stable: the calm run settles at this attitude".to_owned()
         }
         Verdict::Settles => format!(
-            "stable: the calm run settles at trim {:.3}° ({:+.3}° from the steady attitude above, the end of its 20 s march)",
+            "stable: the calm march from this attitude ends at mean trim {:.3}° ({:+.3}°, within the porpoising threshold); the run starts from the steady attitude above",
             e.settled_trim_deg,
             e.settled_trim_deg - e.trim_deg
         ),

@@ -171,3 +171,28 @@ impl RunSummary {
         bad
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::presets;
+
+    /// A completed calm run reports no non-finite quantity; one NaN or infinity put into the
+    /// summary or the history is found and named.
+    #[test]
+    fn non_finite_results_are_found_and_named() {
+        let mut f = presets::preset("fridsma-b").unwrap();
+        f.numerics.sections = 30;
+        f.numerics.dt_s = 0.002;
+        f.numerics.duration_s = Some(1.0);
+        let result = crate::run::run_case(&f.resolve().unwrap()).unwrap();
+        let mut s = RunSummary::new(&f, &result);
+        assert!(s.non_finite(&result.history).is_empty());
+        s.equilibrium.pitch_double_amplitude_deg = f64::INFINITY;
+        let bad = s.non_finite(&result.history);
+        assert_eq!(bad, ["equilibrium.pitch_double_amplitude_deg = inf"]);
+        let mut history = result.history.clone();
+        history[3].pitch_deg = f64::NAN;
+        assert_eq!(s.non_finite(&history).len(), 2);
+    }
+}
