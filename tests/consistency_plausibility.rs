@@ -74,11 +74,14 @@ fn random_physical_cases_are_never_refused_as_implausible() {
         .unwrap();
 }
 
+/// A change a user's unit slip makes to a case file.
+type Slip = fn(&mut CaseFile);
+
 #[test]
 fn unit_slips_on_a_random_case_range_hull_are_refused() {
     let base = || file((12.0, 3.75, 18.0, 0.42), (0.38, 0.31, 0.25, 4.8), None);
     assert!(errors(&base()).is_empty());
-    let slips: [(&str, fn(&mut CaseFile)); 6] = [
+    let slips: [(&str, Slip); 6] = [
         ("hull.beam_m", |f| f.hull.beam_m *= 1000.0),
         ("hull.length_m", |f| f.hull.length_m *= 1000.0),
         ("hull.deadrise_deg", |f| {
