@@ -6,7 +6,7 @@
 //! Validation ([`crate::io::case::CaseFile::resolve`]) asks whether the simulator *can* run a
 //! case (finite, positive, bounded work); this module asks whether the case *is a planing
 //! craft*. The command-line case resolution calls both (`src/cli/case_args.rs`); the library's
-//! `resolve` stays the fuzzed contract (`tests/issue_7_common/contract.rs`).
+//! `resolve` stays the fuzzed contract (`tests/case_file_common/contract.rs`).
 //!
 //! Where the ranges come from (the "usual" band warns, the "plausible" band refuses):
 //!
@@ -26,7 +26,7 @@
 //!
 //! Savitsky & Brown (1976) and Blount & Fox (1976) work within the same bands. The plausible
 //! bands are the program's own, set wide (a factor of about three past the usual band) so that
-//! every hull the random-case tests draw (`tests/issue_7_random_cases.rs`: L/B 3–7, C_Δ
+//! every hull the random-case tests draw (`tests/random_cases.rs`: L/B 3–7, C_Δ
 //! 0.3–0.9, LCG/L 0.30–0.45, VCG/B 0.15–0.40, k/L 0.22–0.30, β 5°–35°, V/√L 2–8) passes
 //! without an error (`tests/consistency_plausibility.rs`).
 

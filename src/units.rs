@@ -1,5 +1,5 @@
 //! Unit conversions used only at the edges (input and output). Inside the crate everything is
-//! SI with angles in radians; these helpers turn user-facing degrees, knots and Fridsma's
+//! SI with angles in radians; degrees go through `f64::to_radians`/`to_degrees`; these helpers turn knots, the beam Froude number and Fridsma's
 //! speed–length ratio V/√L (V in knots, L in feet) into SI and back.
 
 /// One international knot in m/s.
@@ -25,16 +25,6 @@ pub fn effective_power_kw(resistance_n: f64, speed_m_s: f64) -> f64 {
 /// Power in mechanical horsepower from kW.
 pub fn horsepower_from_kw(power_kw: f64) -> f64 {
     power_kw * 1000.0 / HORSEPOWER_W
-}
-
-/// Degrees to radians.
-pub fn deg_to_rad(deg: f64) -> f64 {
-    deg.to_radians()
-}
-
-/// Radians to degrees.
-pub fn rad_to_deg(rad: f64) -> f64 {
-    rad.to_degrees()
 }
 
 /// Speed in m/s from Fridsma's speed–length ratio V/√L (V in knots, L in feet).

@@ -1,5 +1,5 @@
 //! The plausibility bands (src/plausibility.rs) and the random physical cases of
-//! tests/issue_7_random_cases.rs describe the same craft: no hull drawn over the random cases'
+//! tests/random_cases.rs describe the same craft: no hull drawn over the random cases'
 //! ranges (L 0.5–30 m, L/B 3–7, β 5°–35°, C_Δ 0.3–0.9, LCG/L 0.30–0.45, VCG/B 0.15–0.40,
 //! k/L 0.22–0.30, V/√L 2–8, H/B up to 0.4, λ/L 1–8, fresh water) is refused as implausible; a
 //! warning (an unusual deadrise, say) is allowed. A unit slip on any of them (×1000 on a

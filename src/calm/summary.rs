@@ -126,7 +126,7 @@ impl CalmSummary {
                 .collect(),
             numerics: i.case.numerics,
             porpoising: i.settings.into(),
-            rest_cg_depth_m: sweep.rest.heave_m,
+            rest_cg_depth_m: sweep.rest.depth_m,
             rest_trim_deg: rest_trim_deg(&sweep.rest),
             lowest_porpoising: lowest(sweep),
             failures: sweep

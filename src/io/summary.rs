@@ -108,7 +108,7 @@ impl RunSummary {
         let mut named: Vec<(&str, f64)> = vec![
             ("speed_m_s", self.speed_m_s),
             ("equilibrium.trim_deg", e.trim_deg),
-            ("equilibrium.heave_m", e.heave_m),
+            ("equilibrium.depth_m", e.depth_m),
             ("equilibrium.cg_rise_m", e.cg_rise_m),
             ("equilibrium.resistance_n", e.resistance_n),
             (
@@ -116,7 +116,7 @@ impl RunSummary {
                 e.resistance_over_weight,
             ),
             ("equilibrium.wetted_keel_m", e.wetted_keel_m),
-            ("equilibrium.rest_heave_m", e.rest_heave_m),
+            ("equilibrium.rest_depth_m", e.rest_depth_m),
             ("equilibrium.rest_trim_deg", e.rest_trim_deg),
             (
                 "equilibrium.pitch_double_amplitude_deg",
@@ -127,7 +127,7 @@ impl RunSummary {
                 e.heave_double_amplitude_m,
             ),
             ("equilibrium.settled_trim_deg", e.settled_trim_deg),
-            ("equilibrium.settled_heave_m", e.settled_heave_m),
+            ("equilibrium.settled_depth_m", e.settled_depth_m),
             (
                 "calm_resistance.effective_power_kw",
                 self.calm_resistance.effective_power_kw,
@@ -155,7 +155,7 @@ impl RunSummary {
             .collect();
         if let Some(row) = history.iter().find(|r| {
             ![
-                r.heave_m,
+                r.rise_m,
                 r.pitch_deg,
                 r.cg_accel_g,
                 r.bow_accel_g,

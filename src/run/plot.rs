@@ -55,7 +55,7 @@ pub fn history_figure(result: &RunResult) -> Panel {
     let columns: [Column; 6] = [
         ("wave elevation at G", "ζ (m, up)", |r| r.wave_at_cg_m),
         ("heave of G from the calm attitude", "heave (m, up)", |r| {
-            r.heave_m
+            r.rise_m
         }),
         ("pitch (trim)", "θ (deg, bow up)", |r| r.pitch_deg),
         ("CG acceleration", "a_CG (g, up)", |r| r.cg_accel_g),
