@@ -13,6 +13,7 @@ use planing::run::plot::history_figure;
 use planing::run::{MIN_RESPONSE_CYCLES, RunResult, calm_condition, run_case_with_progress};
 use planing::strip::quadrature::QuadratureChoice;
 use planing::waves::Wave;
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -177,9 +178,13 @@ const PROGRESS_TICKS_PER_S: f64 = 1000.0;
 /// attitude and its stability march, then the march itself against its maximum duration.
 fn march_with_progress(case: &planing::io::case::Case) -> Result<RunResult> {
     let clock = std::time::Instant::now();
-    let bar = planing::sweep::progress_bar(
-        (case.numerics.duration_s * PROGRESS_TICKS_PER_S).round() as u64,
-        "calm attitude and stability march",
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some((case.numerics.duration_s * PROGRESS_TICKS_PER_S).round() as u64),
+        if std::io::stderr().is_terminal() {
+            indicatif::ProgressDrawTarget::stderr()
+        } else {
+            indicatif::ProgressDrawTarget::hidden()
+        },
     );
     bar.set_style(
         indicatif::ProgressStyle::with_template(
@@ -188,6 +193,7 @@ fn march_with_progress(case: &planing::io::case::Case) -> Result<RunResult> {
         .expect("valid template")
         .progress_chars("=> "),
     );
+    bar.set_message("calm attitude and stability march");
     let calm = calm_condition(case)?;
     bar.set_message(format!(
         "march (at most {:.1} s simulated)",
