@@ -97,6 +97,25 @@ impl Envelope {
         Ok(())
     }
 
+    /// [`Self::check_sample`] on one evaluation of the model: the upward accelerations at G and
+    /// at body station `bow_x_m` (m) formed from `e` as a run forms them, with gravity `g`.
+    pub fn check_evaluation(
+        &self,
+        time_s: f64,
+        y: &State,
+        e: &crate::dynamics::Evaluation,
+        bow_x_m: f64,
+        gravity_m_s2: f64,
+    ) -> Result<(), OutOfEnvelope> {
+        let (cg_up, bow_up) = crate::dynamics::PlaningModel::upward_accelerations_g(
+            bow_x_m,
+            gravity_m_s2,
+            y[PITCH],
+            e,
+        );
+        self.check_sample(time_s, y, cg_up, bow_up)
+    }
+
     /// Check the RAOs of a steady response (`time_s`, `y`: the end of the run, for the report).
     pub fn check_raos(
         &self,

@@ -141,7 +141,6 @@ fn error_class(e: &RunError) -> String {
     let march = |m: &MarchError| match m {
         MarchError::NonFinite { .. } => "non-finite state",
         MarchError::TrimDiverged { .. } => "trim diverged",
-        MarchError::LeftWater { .. } => "left the water",
         MarchError::Adaptive { .. } => "adaptive step failed",
     };
     match e {
@@ -299,6 +298,8 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
                 Warning::SpeedBelowPlaning { .. } => "speed below planing",
                 Warning::IgnoredOption { .. } => "option without effect",
                 Warning::Porpoising(_) => "calm run not settled",
+                Warning::UnsteadyResponse { .. } => "no periodic response",
+                Warning::BowImmersedInWaves { .. } => "keel wet to the stem in waves",
             };
             *warnings.lock().unwrap().entry(kind).or_default() += 1;
         }
