@@ -116,7 +116,8 @@ pub enum Warning {
     #[error("{0}")]
     Porpoising(Porpoising),
     #[error(
-        "no periodic response was reached by the maximum duration ({cycles_run} encounter cycles after the ramp; last cycle-to-cycle change {last_relative_change_pct:.2} %, tolerance {tolerance_pct:.2} %, periods up to {max_period_cycles} cycles tried): the RAOs and accelerations are statistics of an unsteady record (its last {analysed_cycles} cycles)"
+        "no periodic response was reached by the maximum duration ({cycles_run} encounter cycles after the ramp; last cycle-to-cycle change {last_relative_change_pct:.2} %, tolerance {tolerance_pct:.2} %, periods up to {max_period_cycles} cycles tried): the RAOs and accelerations are statistics of an unsteady record (its last {analysed_cycles} cycles){}",
+        if *.flew { "; the hull flies, and re-entry peaks resolved by the time step can jitter by more than the tolerance from one landing to the next: a smaller numerics.dt_s may reveal a periodic state" } else { "" }
     )]
     UnsteadyResponse {
         cycles_run: usize,
@@ -124,6 +125,8 @@ pub enum Warning {
         last_relative_change_pct: f64,
         tolerance_pct: f64,
         max_period_cycles: usize,
+        /// The hull left the water within the analysed cycles.
+        flew: bool,
     },
     #[error(
         "the keel is wet to the stem for {fraction_pct:.1} % of the analysed cycles ({first_s:.2}–{last_s:.2} s): the prismatic model has no bow shape, so it describes those parts of the cycle least well"
@@ -296,6 +299,7 @@ pub fn check_response(r: &Response) -> Option<Warning> {
         last_relative_change_pct: 100.0 * r.steady.last_relative_change.unwrap_or(f64::NAN),
         tolerance_pct: 100.0 * r.steady.tolerance,
         max_period_cycles: r.steady.max_period_cycles,
+        flew: r.flight.is_some_and(|f| f.flew()),
     })
 }
 
