@@ -53,6 +53,19 @@ fn a_rao_sweep_with_a_failing_point_writes_the_others_marks_it_and_exits_three()
         bad[col("reason")].contains("at t = "),
         "time and state given"
     );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("rao_summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        (
+            summary["points"].as_u64(),
+            summary["ok"].as_u64(),
+            summary["unsteady"].as_u64(),
+            summary["failed"].as_u64()
+        ),
+        (Some(2), Some(0), Some(1), Some(1)),
+        "{summary}"
+    );
     let svg = std::fs::read_to_string(out.join("rao.svg")).unwrap();
     assert!(svg.contains("failed (at 0)"), "the failed point is marked");
     assert!(

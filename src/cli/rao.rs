@@ -3,7 +3,7 @@
 use super::case_args::{CaseArgs, CaseSource};
 use anyhow::Result;
 use clap::Args;
-use planing::io::output::{create_dir, write_csv};
+use planing::io::output::{create_dir, write_csv, write_json};
 use planing::io::plot::Figure as _;
 use planing::rao::grid::parse_list;
 use planing::rao::plot::{Curve, rao_panel};
@@ -75,13 +75,39 @@ pub fn run(args: &RaoArgs) -> Result<()> {
     };
     write_csv(&out.join("rao.csv"), &sweep.rows)?;
     write_plot(&sweep, &out)?;
+    let (failed, unsteady) = (sweep.failed(), sweep.unsteady());
+    // The counts, and which points failed or are unsteady and why (no wall time, so a resumed
+    // sweep writes the same file).
+    let flagged: Vec<_> = sweep
+        .rows
+        .iter()
+        .filter(|r| !r.reason.is_empty())
+        .map(|r| {
+            serde_json::json!({
+                "lambda_over_l": r.lambda_over_l,
+                "h_over_b": r.h_over_b,
+                "status": r.status,
+                "reason": r.reason,
+            })
+        })
+        .collect();
+    write_json(
+        &out.join("rao_summary.json"),
+        &serde_json::json!({
+            "study": sweep.label,
+            "points": sweep.rows.len(),
+            "ok": sweep.rows.len() - failed - unsteady,
+            "unsteady": unsteady,
+            "failed": failed,
+            "flagged": flagged,
+        }),
+    )?;
     print_table(&sweep);
     println!(
-        "wrote {} (rao.csv, rao.svg, rao.png) in {:.1} s",
+        "wrote {} (rao.csv, rao_summary.json, rao.svg, rao.png) in {:.1} s",
         out.display(),
         clock.elapsed().as_secs_f64()
     );
-    let (failed, unsteady) = (sweep.failed(), sweep.unsteady());
     println!(
         "{} points: {} ok, {unsteady} unsteady (statistics of an unsteady record), {failed} failed",
         sweep.rows.len(),
