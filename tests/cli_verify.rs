@@ -95,13 +95,21 @@ fn converge_reports_a_diverged_point_goes_on_and_resumes_from_its_journal() {
         ),
         ("rk4", "0.01")
     );
-    for name in [
-        "rmse_heave",
-        "rmse_pitch",
-        "rmse_cg_accel",
-        "rmse_bow_accel",
-    ] {
-        assert_eq!(r[col(&header, name)].parse::<f64>().unwrap(), 0.0, "{name}");
+    // Every finished run other than the reference is another march, so it differs from it:
+    // its RMSE is finite and positive (the reference's own is zero by definition).
+    for row in rows
+        .iter()
+        .filter(|r| r[status] != "reference" && !r[status].starts_with("failed"))
+    {
+        for name in [
+            "rmse_heave",
+            "rmse_pitch",
+            "rmse_cg_accel",
+            "rmse_bow_accel",
+        ] {
+            let v: f64 = row[col(&header, name)].parse().unwrap();
+            assert!(v.is_finite() && v > 0.0, "{name} = {v} in {row:?}");
+        }
     }
     let failed: Vec<&Vec<String>> = rows
         .iter()

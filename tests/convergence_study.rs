@@ -1,5 +1,5 @@
-//! The convergence study's runs and metrics. Identical runs have an RMSE of exactly
-//! zero (the study is deterministic and compares on one grid), and with the Gauss quadrature
+//! The convergence study's runs and metrics. The study is deterministic (two runs of one case
+//! agree sample for sample) and its RMSE measures a known offset exactly, and with the Gauss quadrature
 //! the study's own heave RMSE falls at rk4's 4th order in Δt.
 
 use planing::integrate::Scheme;
@@ -21,15 +21,42 @@ fn case(dt_s: f64) -> Case {
     f.resolve().unwrap()
 }
 
+/// The RMSE of a constant offset δ is δ: the trapezoid mean of δ² over the window is δ², to
+/// the round-off of a few hundred additions.
+const OFFSET_RMSE_REL: f64 = 1e-12;
+
 #[test]
-fn identical_runs_have_zero_rmse() {
+fn the_study_is_deterministic_and_its_rmse_measures_a_known_offset() {
     let c = case(0.005);
     let w = StudyWindow::new(&c, 0.01).unwrap();
     let a = record_run(&c, &w).unwrap();
     let b = record_run(&c, &w).unwrap();
-    assert_eq!(rmse_records(&a, &b, &w).unwrap(), [0.0; 4]);
-    assert_eq!(a.heave_rao, b.heave_rao);
+    // Two runs of one case are the same run, sample for sample (no hidden state, no
+    // thread-order dependence), so a study may compare any run with any other.
+    assert_eq!((&a.heave, &a.pitch), (&b.heave, &b.pitch));
     assert_eq!(a.heave.len(), w.grid_intervals + 1);
+    // A known difference: the heave record shifted by δ (in units of H), pitch scaled by
+    // (1 + ε), whose RMSE is ε times the pitch record's own RMS on the window.
+    let (delta, eps) = (0.0125, 0.01);
+    let mut shifted = b.clone();
+    shifted.heave.iter_mut().for_each(|z| *z += delta);
+    shifted.pitch.iter_mut().for_each(|p| *p *= 1.0 + eps);
+    let [rh, rp, rc, rb] = rmse_records(&a, &shifted, &w).unwrap();
+    assert!(
+        (rh - delta).abs() < OFFSET_RMSE_REL * delta,
+        "{rh} vs {delta}"
+    );
+    let zero = vec![0.0; a.pitch.len()];
+    let mut zero_rec = a.clone();
+    zero_rec.pitch = zero;
+    let rms_pitch = rmse_records(&a, &zero_rec, &w).unwrap()[1];
+    assert!(rms_pitch > 0.0);
+    assert!(
+        (rp - eps * rms_pitch).abs() < 1e-9 * rms_pitch,
+        "{rp} vs {}",
+        eps * rms_pitch
+    );
+    assert_eq!((rc, rb), (0.0, 0.0), "accelerations untouched");
 }
 
 #[test]

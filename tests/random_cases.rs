@@ -1,10 +1,15 @@
 //! Randomised physical cases. Hulls, loads, speeds and waves are drawn over
 //! the ranges users meet (deadrise 5°–35°, L/B 3–7, C_Δ 0.3–0.9, V/√L 2–8, H/B 0–0.4,
 //! λ/L 1–8, hull lengths 0.5–30 m, any of the five integrators), written as case files, and run
-//! end to end. Every run must either complete with finite outputs inside physical bounds (trim
-//! between −5° and 20°, accelerations below 50 g, RAOs below 10) or stop with a named error;
-//! never NaN and never a panic. Each run's work is bounded by its own settings: the test checks
-//! that the march took exactly duration/dt steps at the scheme's cost per step.
+//! end to end. Every run must either complete or stop with a named error whose class the
+//! inputs allow (no response-analysis or RAO error in calm water, no adaptive-step error from a
+//! fixed-step scheme), never NaN and never a panic. A completed run must satisfy what holds
+//! whatever the hull, independently of the bounds the library enforces itself
+//! (`planing::envelope`): every output finite; the tow force positive with a positive friction
+//! part; the encounter period the closed form `2π/(√(gk) + kU)`; the reported CG acceleration
+//! the time derivative of the reported vertical velocity (`∫ a dt = Δv`, a kinematic identity
+//! between two outputs the code forms separately); and its work bounded by its settings: the
+//! march took at most duration/dt steps at the scheme's cost per step.
 //!
 //! Numerics are coarse (30 stations, Froude-scaled steps of 3 ms on a 1.15 m hull, at least
 //! 60 steps per encounter period, at most 12 response periods with the default steady-state
@@ -27,10 +32,14 @@ use proptest::test_runner::{Config, RngSeed, TestRunner};
 use std::collections::BTreeMap;
 use std::sync::Mutex;
 
-/// Physical bounds of a completed run (issue 7): trim (deg), |acceleration| (g), RAO.
-const TRIM_BOUNDS_DEG: (f64, f64) = (-5.0, 20.0);
-const MAX_ACCEL_G: f64 = 50.0;
-const MAX_RAO: f64 = 10.0;
+/// `∫ a dt = Δv` by the trapezoid rule on the march's own steps: where a is smooth its error
+/// is `(Δt²/12) ∫ |ȧ| dt`, a small fraction of the velocity scale at 60+ steps per period; the
+/// bound is this fraction of the largest |vertical velocity|, plus Δt times the acceleration's
+/// total variation (where it jumps), plus an absolute floor for calm runs.
+const KINEMATIC_REL: f64 = 0.02;
+const KINEMATIC_ABS_M_S: f64 = 1e-6;
+/// The encounter period is formed from the same closed form: round-off only.
+const PERIOD_REL: f64 = 1e-12;
 
 /// Stations, and the time step on Fridsma's 1.15 m hull (Froude-scaled with √L).
 const SECTIONS: usize = 30;
@@ -167,7 +176,6 @@ fn error_class(e: &RunError) -> String {
 fn check_completed(r: &RunResult) -> Result<String, String> {
     let mut bad = Vec::new();
     let e = &r.equilibrium;
-    let in_trim = |t: f64| (TRIM_BOUNDS_DEG.0..=TRIM_BOUNDS_DEG.1).contains(&t);
     for (v, what) in [
         (e.trim_deg, "trim"),
         (e.depth_m, "depth of G"),
@@ -189,30 +197,29 @@ fn check_completed(r: &RunResult) -> Result<String, String> {
             bad.push(format!("{what} = {v}"));
         }
     }
-    if !in_trim(e.trim_deg) || !in_trim(e.settled_trim_deg) {
+    // Signs: a towed planing hull needs a positive tow force, and skin friction resists.
+    if !(e.resistance_over_weight > 0.0 && e.friction_resistance_over_weight > 0.0) {
         bad.push(format!(
-            "equilibrium trim {:.3}° / settled {:.3}° outside {TRIM_BOUNDS_DEG:?}",
-            e.trim_deg, e.settled_trim_deg
+            "R_T/Δ {} with friction part {}: not positive",
+            e.resistance_over_weight, e.friction_resistance_over_weight
         ));
     }
+    // (The wetted length is a sum of strip widths: L to round-off when wet to the bow.)
+    if !(e.wetted_keel_m > 0.0 && e.wetted_keel_m <= r.case.hull.length_m * (1.0 + 1e-12)) {
+        bad.push(format!("wetted keel {} m outside (0, L]", e.wetted_keel_m));
+    }
     let s = &r.signals;
-    for (i, &t) in s.t_s.iter().enumerate() {
-        let (p, cg, bow, z) = (
-            s.pitch_rad[i].to_degrees(),
+    if let Some(i) = (0..s.t_s.len()).find(|&i| {
+        ![
+            s.pitch_rad[i],
             s.cg_accel_g[i],
             s.bow_accel_g[i],
             s.heave_up_m[i],
-        );
-        if ![p, cg, bow, z].iter().all(|v| v.is_finite()) {
-            bad.push(format!("non-finite signal at t = {t}"));
-            break;
-        }
-        if !in_trim(p) || cg.abs() >= MAX_ACCEL_G || bow.abs() >= MAX_ACCEL_G {
-            bad.push(format!(
-                "at t = {t:.3} s: pitch {p:.2}°, CG {cg:.2} g, bow {bow:.2} g out of bounds"
-            ));
-            break;
-        }
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    }) {
+        bad.push(format!("non-finite signal at t = {}", s.t_s[i]));
     }
     for row in &r.history {
         let json = serde_json::to_value(row).unwrap();
@@ -221,19 +228,54 @@ fn check_completed(r: &RunResult) -> Result<String, String> {
             break;
         }
     }
-    if let Some(resp) = &r.response {
-        for (v, what) in [(resp.heave_rao, "heave RAO"), (resp.pitch_rao, "pitch RAO")] {
-            if !(v.is_finite() && (0.0..MAX_RAO).contains(&v)) {
-                bad.push(format!("{what} = {v}"));
-            }
+    // Kinematics: the upward CG acceleration integrated over the march (trapezoid on every
+    // step) is the change of the upward velocity history.csv reports, at its last row.
+    if let Some(last) = r.history.last() {
+        let g = r.case.water.gravity_m_s2;
+        let n = s.t_s.partition_point(|&t| t <= last.t_s + 1e-12);
+        let integral: f64 = (1..n)
+            .map(|i| 0.5 * g * (s.cg_accel_g[i] + s.cg_accel_g[i - 1]) * (s.t_s[i] - s.t_s[i - 1]))
+            .sum();
+        let dv = last.rise_rate_m_s - r.history[0].rise_rate_m_s;
+        let scale = r
+            .history
+            .iter()
+            .map(|h| h.rise_rate_m_s.abs())
+            .fold(0.0, f64::max);
+        // Where the force jumps (a station's chine wetting on uniform strips) the trapezoid
+        // and the integrator's own stage weights differ by up to a step times the jump: the
+        // bound adds Δt times the total variation of the acceleration.
+        let variation: f64 = (1..n)
+            .map(|i| g * (s.cg_accel_g[i] - s.cg_accel_g[i - 1]).abs())
+            .sum();
+        let bound = KINEMATIC_REL * scale + r.case.numerics.dt_s * variation + KINEMATIC_ABS_M_S;
+        if (integral - dv).abs() > bound {
+            bad.push(format!(
+                "∫ a dt = {integral:.6e} m/s but the velocity changed by {dv:.6e} m/s (bound {bound:.3e})"
+            ));
         }
+    }
+    if let Some(resp) = &r.response {
         for (v, what) in [
+            (resp.heave_rao, "heave RAO"),
+            (resp.pitch_rao, "pitch RAO"),
             (resp.cg_accel_g, "CG accel"),
             (resp.bow_accel_g, "bow accel"),
         ] {
-            if !(v.is_finite() && v.abs() < MAX_ACCEL_G) {
+            if !v.is_finite() || v < 0.0 {
                 bad.push(format!("{what} = {v}"));
             }
+        }
+        // ω_e = ω + kU with ω = √(gk) (MODEL.md, "Waves"), from the case's λ alone.
+        let w = r.case.wave.regular().expect("a response is of a wave run");
+        let k = 2.0 * std::f64::consts::PI / w.length_m;
+        let omega_e = (r.case.water.gravity_m_s2 * k).sqrt() + k * r.case.speed_m_s;
+        let want = 2.0 * std::f64::consts::PI / omega_e;
+        if (resp.encounter_period_s - want).abs() > PERIOD_REL * want {
+            bad.push(format!(
+                "encounter period {} s, closed form {want} s",
+                resp.encounter_period_s
+            ));
         }
     }
     // Bounded work: at most duration/dt steps (fewer when the response turns steady first; all
@@ -318,6 +360,21 @@ fn random_physical_cases_complete_in_bounds_or_stop_with_a_named_error() {
             Err(e) => {
                 if std::env::var_os("PLANING_RANDOM_VERBOSE").is_some() {
                     println!("{}: {e}\n  {d:?}", error_class(&e));
+                }
+                // The error class must be one the inputs allow.
+                let calm = case.wave.regular().is_none();
+                let impossible = match &e {
+                    RunError::Response { .. } | RunError::Analysis(_) => calm,
+                    RunError::OutOfEnvelope(o) => calm && o.quantity.contains("RAO"),
+                    RunError::March(MarchError::Adaptive { .. }) => {
+                        !case.numerics.integrator.is_adaptive()
+                    }
+                    _ => false,
+                };
+                if impossible {
+                    return Err(TestCaseError::fail(format!(
+                        "error class impossible for the inputs: {e}\n{d:?}"
+                    )));
                 }
                 // A named error must say what happened with numbers, never be empty.
                 let shown = e.to_string();

@@ -85,10 +85,9 @@ fn pure_sine_gives_exact_raos_statistics_phases_and_an_immediate_steady_window()
             assert!((v - a).abs() <= tol(a), "{acc:?}");
         }
     }
-    assert_eq!(
-        (r.cg_accel_g, r.bow_accel_g),
-        (r.cg_accel.mean_g, r.bow_accel.mean_g)
-    );
+    // The headline accelerations are the closed-form peak amplitudes too.
+    assert!((r.cg_accel_g - a_c).abs() <= tol(a_c), "{}", r.cg_accel_g);
+    assert!((r.bow_accel_g - a_b).abs() <= tol(a_b), "{}", r.bow_accel_g);
     // Uniform samples over whole cycles: the trapezoid projection is exact to round-off.
     const PHASE_TOL_DEG: f64 = 1e-9;
     let expected = |phi: f64| crate::analysis::wrap_phase(phi - 0.5 * PI).to_degrees();
