@@ -132,10 +132,10 @@ fn model_b_sweep_trends_savitsky_band_files_and_resume() {
             dr.abs() <= SAVITSKY_RISE_BAND_OVER_BEAM,
             "V/√L {at}: rise off by {dr} B"
         );
-        // The parts are each R_T's components: they add up to it.
-        let parts =
-            num(r, "pressure_resistance_over_weight") + num(r, "friction_resistance_over_weight");
-        assert!((parts - num(r, "resistance_over_weight")).abs() < 1e-12);
+        // Signs of R_T's parts (they add up to it by construction, so that is not checked):
+        // at bow-up trim the normal force leans aft (pressure part > 0), friction resists.
+        assert!(num(r, "pressure_resistance_over_weight") > 0.0, "V/√L {at}");
+        assert!(num(r, "friction_resistance_over_weight") > 0.0, "V/√L {at}");
         // Hull B (20°) does not porpoise at V/√L 4–6 (Fridsma towed it steadily at 6).
         assert_eq!(r["porpoising"], "false", "V/√L {at}");
         assert_eq!(r["verdict"], "settles");

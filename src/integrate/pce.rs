@@ -1,7 +1,6 @@
 //! PCE: Euler predictor with trapezoidal corrector (Heun's method), 2nd order.
 
-use super::tableau::HEUN;
-use super::{OdeSystem, StepOutcome, StepRule};
+use super::tableau::{HEUN, explicit_step_rule};
 
 /// Heun's method (MODEL.md "Integrators", PCE): one explicit Euler predictor and one
 /// trapezoidal-rule corrector using the predicted slope,
@@ -15,20 +14,4 @@ use super::{OdeSystem, StepOutcome, StepRule};
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Pce;
 
-impl<const N: usize> StepRule<N> for Pce {
-    fn advance<S: OdeSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        t: f64,
-        y: &mut [f64; N],
-        dt: f64,
-    ) -> StepOutcome {
-        let k1 = sys.rhs(t, y);
-        let k = HEUN.stages(sys, t, y, dt, &k1);
-        *y = HEUN.solution(y, dt, &k);
-        StepOutcome {
-            rhs_evaluations: 2,
-            local_error_estimate: None,
-        }
-    }
-}
+explicit_step_rule!(Pce, HEUN, None);

@@ -1,7 +1,7 @@
 //! RK4: the classical four-stage, 4th-order Runge–Kutta method.
 
-use super::tableau::RK4;
-use super::{OdeSystem, StepOutcome, StepRule};
+use super::OdeSystem;
+use super::tableau::{RK4, explicit_step_rule};
 
 /// Classical Runge–Kutta (Kutta 1901; e.g. Hairer, Nørsett & Wanner 1993, Table II.1.1):
 ///
@@ -33,19 +33,4 @@ impl Rk4 {
     }
 }
 
-impl<const N: usize> StepRule<N> for Rk4 {
-    fn advance<S: OdeSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        t: f64,
-        y: &mut [f64; N],
-        dt: f64,
-    ) -> StepOutcome {
-        let k1 = sys.rhs(t, y);
-        Rk4::advance_with_k1(sys, t, y, dt, &k1);
-        StepOutcome {
-            rhs_evaluations: 4,
-            local_error_estimate: None,
-        }
-    }
-}
+explicit_step_rule!(Rk4, RK4, None);

@@ -1,7 +1,6 @@
 //! RKF: Runge–Kutta–Fehlberg 4(5), 4th-order solution propagated at a fixed step.
 
-use super::tableau::{FEHLBERG, FEHLBERG_FIFTH_ORDER, combine_row};
-use super::{OdeSystem, StepOutcome, StepRule, max_abs_diff};
+use super::tableau::{FEHLBERG, FEHLBERG_FIFTH_ORDER, explicit_step_rule};
 
 /// Runge–Kutta–Fehlberg 4(5) (Fehlberg 1969; Hairer, Nørsett & Wanner 1993, §II.4,
 /// Table 4.3), six stages with nodes `c = (0, 1/4, 3/8, 12/13, 1, 1/2)` and the embedded pair
@@ -20,21 +19,5 @@ use super::{OdeSystem, StepOutcome, StepRule, max_abs_diff};
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rkf;
 
-impl<const N: usize> StepRule<N> for Rkf {
-    fn advance<S: OdeSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        t: f64,
-        y: &mut [f64; N],
-        dt: f64,
-    ) -> StepOutcome {
-        let k1 = sys.rhs(t, y);
-        let k = FEHLBERG.stages(sys, t, y, dt, &k1);
-        let fifth_order = combine_row(y, dt, FEHLBERG_FIFTH_ORDER, &k);
-        *y = FEHLBERG.solution(y, dt, &k);
-        StepOutcome {
-            rhs_evaluations: 6,
-            local_error_estimate: Some(max_abs_diff(y, &fifth_order)),
-        }
-    }
-}
+// The embedded estimate is the whole difference to the 5th-order solution.
+explicit_step_rule!(Rkf, FEHLBERG, Some((FEHLBERG_FIFTH_ORDER, 1.0)));

@@ -1,7 +1,6 @@
 //! RKM: Runge–Kutta–Merson, five stages, 4th-order solution propagated.
 
-use super::tableau::{MERSON, MERSON_THIRD_ORDER, combine_row};
-use super::{OdeSystem, StepOutcome, StepRule, max_abs_diff};
+use super::tableau::{MERSON, MERSON_THIRD_ORDER, explicit_step_rule};
 
 /// Runge–Kutta–Merson (Merson 1957; Hairer, Nørsett & Wanner 1993, §II.4, Table 4.1):
 ///
@@ -24,21 +23,5 @@ use super::{OdeSystem, StepOutcome, StepRule, max_abs_diff};
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rkm;
 
-impl<const N: usize> StepRule<N> for Rkm {
-    fn advance<S: OdeSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        t: f64,
-        y: &mut [f64; N],
-        dt: f64,
-    ) -> StepOutcome {
-        let k1 = sys.rhs(t, y);
-        let k = MERSON.stages(sys, t, y, dt, &k1);
-        let third_order = combine_row(y, dt, MERSON_THIRD_ORDER, &k);
-        *y = MERSON.solution(y, dt, &k);
-        StepOutcome {
-            rhs_evaluations: 5,
-            local_error_estimate: Some(max_abs_diff(y, &third_order) / 5.0),
-        }
-    }
-}
+// Merson's estimate is a fifth of the difference to his 3rd-order solution.
+explicit_step_rule!(Rkm, MERSON, Some((MERSON_THIRD_ORDER, 5.0)));

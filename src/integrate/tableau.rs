@@ -9,7 +9,7 @@
 //! [`combine`](super::combine) sums its terms (adding a zero term could flip the sign of a
 //! zero or turn an infinite slope into NaN).
 
-use super::OdeSystem;
+use super::{OdeSystem, StepOutcome, max_abs_diff};
 
 /// One row of a tableau: its non-zero coefficients `(j, coefficient)`, `j` increasing.
 pub(crate) type Row = &'static [(usize, f64)];
@@ -77,6 +77,46 @@ impl<const S: usize> Tableau<S> {
         combine_row(y, h, self.b, k)
     }
 }
+
+/// One step of an explicit scheme: `S` evaluations, the propagated solution, and, for a scheme
+/// with an embedded solution `(row, divisor)`, the error estimate `|y − ŷ|∞ / divisor`.
+#[inline]
+pub(crate) fn explicit_step<const N: usize, const S: usize, Sys: OdeSystem<N>>(
+    tab: &Tableau<S>,
+    embedded: Option<(Row, f64)>,
+    sys: &mut Sys,
+    t: f64,
+    y: &mut [f64; N],
+    dt: f64,
+) -> StepOutcome {
+    let k1 = sys.rhs(t, y);
+    let k = tab.stages(sys, t, y, dt, &k1);
+    let other = embedded.map(|(row, divisor)| (combine_row(y, dt, row, &k), divisor));
+    *y = tab.solution(y, dt, &k);
+    StepOutcome {
+        rhs_evaluations: S as u32,
+        local_error_estimate: other.map(|(y_hat, divisor)| max_abs_diff(y, &y_hat) / divisor),
+    }
+}
+
+/// The [`StepRule`](super::StepRule) of an explicit scheme `$rule`: [`explicit_step`] with its
+/// tableau and embedded solution.
+macro_rules! explicit_step_rule {
+    ($rule:ty, $tableau:expr, $embedded:expr) => {
+        impl<const N: usize> $crate::integrate::StepRule<N> for $rule {
+            fn advance<S: $crate::integrate::OdeSystem<N>>(
+                &mut self,
+                sys: &mut S,
+                t: f64,
+                y: &mut [f64; N],
+                dt: f64,
+            ) -> $crate::integrate::StepOutcome {
+                $crate::integrate::tableau::explicit_step(&$tableau, $embedded, sys, t, y, dt)
+            }
+        }
+    };
+}
+pub(crate) use explicit_step_rule;
 
 /// Heun's method, PCE (MODEL.md "Integrators"): Euler predictor, trapezoidal corrector.
 pub(crate) const HEUN: Tableau<2> = Tableau {
