@@ -18,6 +18,13 @@
 //! response agree to 1e-4). With 40 uniform strips the march gives 1.071, 1.042, 1.027: the
 //! strips' artefact, not the model. An independent implementation's 1.09 at λ/L 30 agrees; its
 //! 1.06 and 1.05 at 60 and 120 are not this model's response.
+//!
+//! The quasi-static part alone does not explain the excess above 1 at these wavelengths: the
+//! calm equilibrium at a modulated weight (a slope α tilts the tow force, `W_eff = W + α R_T`;
+//! the surface's vertical acceleration a gives `W_eff = W (1 + a/g)`), with `dθ/d ln W` =
+//! 0.086 rad by finite differences of the equilibrium solver and R_T/W = 0.129, predicts 1.03,
+//! 1.02, 1.02 at λ/L 30, 60, 120; the rest is the frequency-dependent (dynamic) response, which
+//! the linearisation carries and the quasi-static estimate does not.
 
 use planing::dynamics::State;
 use planing::equilibrium::steady_attitude;
