@@ -14,7 +14,7 @@
 //! |---|---|---|---|
 //! | L/B (keel length over chine beam) | 2–7 | Series 62, L_p/B_px 2.0–7.0 (Clement & Blount 1963); Fridsma (1969) 4–6 | 1–20 |
 //! | C_Δ = ∇/B³ | 0.1–1.2 | Fridsma (1969) 0.304–0.913; Savitsky (1964) worked examples | 0.01–10 |
-//! | LCG/L from the transom | 0.25–0.50 | Fridsma (1969) 0.32–0.41; Series 62 G aft of the planing area's centroid | 0.10–0.75 |
+//! | LCG/L from the transom | 0.25–0.50 | Fridsma (1969) 0.32–0.41 | 0.10–0.75 |
 //! | VCG/B above the keel | 0.1–0.7 | Fridsma (1969) 0.26–0.29 B; Savitsky (1964) worked examples | 0–2 |
 //! | k/L, pitch gyradius | 0.15–0.40 | Fridsma (1969) 0.25–0.26 L; 0.25 L the usual seakeeping-test value | 0.05–1 |
 //! | deadrise β | 10°–30° | Savitsky (1964) range of his fits; Fridsma (1969) 10°, 20°, 30°; Series 62 12.5° (and its 25° extension) | 2°–60° |
@@ -24,8 +24,11 @@
 //! | ν (m²/s) | 0.8–1.8·10⁻⁶ | ITTC (2011) fresh and sea water, 0–30 °C | 0.5–5·10⁻⁶ |
 //! | g (m/s²) | 9.78–9.84 | on Earth | 9.7–9.9 |
 //!
-//! Savitsky & Brown (1976) and Blount & Fox (1976) work within the same bands. The plausible
-//! bands are the program's own, set wide (a factor of about three past the usual band) so that
+//! Fridsma's numbers are those of `data/fridsma1969_model_particulars.csv` and the presets;
+//! Savitsky's ranges are `src/savitsky/range.rs`'s (MODEL.md); the Series 62 L/B range is the
+//! series' as commonly cited, not re-checked against Clement & Blount's paper here. The usual
+//! bands widen these a little to cover designs such as the shipped 7 m RIB and 12 m patrol
+//! boat (C_Δ 0.11 and 0.42). The plausible bands are the program's own, set wide (a factor of about three past the usual band) so that
 //! every hull the random-case tests draw (`tests/random_cases.rs`: L/B 3–7, C_Δ
 //! 0.3–0.9, LCG/L 0.30–0.45, VCG/B 0.15–0.40, k/L 0.22–0.30, β 5°–35°, V/√L 2–8) passes
 //! without an error (`tests/consistency_plausibility.rs`).
