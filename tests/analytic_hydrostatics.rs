@@ -22,6 +22,11 @@ const MOMENT_REL_TOL: f64 = 1e-3;
 fn the_wedge_at_the_rest_attitude_displaces_the_hulls_volume_under_g() {
     for name in names() {
         let case = preset(name).unwrap().resolve().unwrap();
+        // The wedge is the prism's closed form; the presets with Fridsma's bow are held to
+        // theirs in tests/analytic_hull_lines.rs.
+        if !case.lines.is_prism() {
+            continue;
+        }
         let rest = rest_attitude(&case).unwrap();
         let (z, theta) = (rest.attitude.depth_m, rest.attitude.trim_rad);
         let h = &case.hull;
