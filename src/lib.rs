@@ -10,7 +10,8 @@
 //! ```text
 //! hull → waves → strip (sections, quadrature, integrals C_A…C_R) → dynamics (2×2 solve,
 //! friction, right-hand side) → integrate (fixed-step schemes, Dormand–Prince) → simulate
-//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end)
+//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end;
+//! hydrostatics at rest)
 //! → analysis (statistics, steady state, RMSE) → studies (calm, rao, verify, validate; sweep)
 //! → io (case files, presets, CSV/JSON, plots, report)
 //! ```
@@ -26,8 +27,8 @@
 //! |---|---|
 //! | [`units`] | unit conversions at the edges (knots, V/√L, beam Froude number) |
 //! | [`water`] | density, viscosity, gravity |
-//! | [`hull`] | prismatic hard-chine geometry and mass properties |
-//! | [`waves`] | calm water, regular linear deep-water head waves, the amplitude ramp |
+//! | [`hull`] | hard-chine geometry (prism, Fridsma's bow, offsets tables) and mass properties |
+//! | [`waves`] | calm water, regular linear deep-water head waves, the amplitude ramp, irregular head seas (spectra, records) |
 //! | [`model`] | model options with MODEL.md's defaults |
 //! | [`strip`] | one section's kinematics and forces, transom factor, quadratures, C_A…C_R |
 //! | [`dynamics`] | friction, the 2×2 added-mass matrix, the equations of motion |
@@ -37,9 +38,11 @@
 //! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
 //! | [`run`] | one case end to end: rest, running attitude, wave run, steady response, flights |
+//! | [`hydrostatics`] | the hull at rest (`planing hull`): volume, LCB, attitude, wetted lengths, lines |
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
 //! | [`sweep`] | parallel runs with progress, a resumable journal, clean interruption, point status |
+//! | [`plausibility`] | the case against the ranges of real planing craft; unit slips named |
 //! | [`diagnostics`] | warnings for numerics or regimes that cannot work; steadiness required |
 //! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`rao`] | regular-wave sweeps over λ/L and H/B |
@@ -55,9 +58,11 @@ pub mod dynamics;
 pub mod envelope;
 pub mod equilibrium;
 pub mod hull;
+pub mod hydrostatics;
 pub mod integrate;
 pub mod io;
 pub mod model;
+pub mod plausibility;
 pub mod rao;
 pub mod reference;
 pub mod roots;

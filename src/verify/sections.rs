@@ -69,7 +69,7 @@ pub fn distribution_rows(
     let inst = model.snapshot(t_s, y);
     let ct = inst.cos_theta;
     let on_buoyancy = model.options.transom_on_buoyancy;
-    distribution(&inst, &model.hull, &model.quadrature)
+    distribution(&inst, &model.hull, &model.lines, &model.quadrature)
         .into_iter()
         .map(|(s, w, c_tr)| {
             let accel = s.added_mass_kg_m * (e.z_ddot_m_s2 * ct - e.theta_ddot_rad_s2 * s.x_m);
@@ -79,7 +79,7 @@ pub fn distribution_rows(
             let zone = if s.immersion_m <= 0.0 {
                 Zone::DryKeel
             } else {
-                model.hull.section_at(s.x_m).zone(s.immersion_m)
+                model.lines.section(&model.hull, s.x_m).zone(s.immersion_m)
             };
             DistributionRow {
                 quadrature: choice.name(),
@@ -110,8 +110,9 @@ pub fn distribution_rows(
 
 /// The model of `case` with another quadrature.
 pub fn model_with(case: &Case, choice: QuadratureChoice) -> PlaningModel {
-    PlaningModel::with_quadrature(
+    PlaningModel::of_hull(
         case.hull,
+        case.lines.clone(),
         case.water,
         case.speed_m_s,
         case.wave.clone(),
