@@ -242,7 +242,7 @@ mod tests {
             for &p in &paths {
                 assert_eq!(integrate_on::<true>(p, &inst, h, strips), base, "{p:?}");
             }
-            let direct = integrate_by_node(&inst, h, &model.quadrature);
+            let direct = integrate_by_node(&inst, h, &model.lines, &model.quadrature);
             let scale = direct.f_b_n.abs() + direct.f_h_no_accel_n.abs() + 1.0;
             assert!(rel(base.f_b_n, direct.f_b_n, scale) < 1e-11, "t {t}");
             assert!(
