@@ -10,7 +10,7 @@
 //! ```text
 //! hull → waves → strip (sections, quadrature, integrals C_A…C_R) → dynamics (2×2 solve,
 //! friction, right-hand side) → integrate (fixed-step schemes, Dormand–Prince) → simulate
-//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end)
+//! (march) → equilibrium (running attitude, porpoising) → stability (eigenvalues) → run (one case end to end)
 //! → analysis (statistics, steady state, RMSE) → studies (calm, rao, verify, validate; sweep)
 //! → io (case files, presets, CSV/JSON, plots, report)
 //! ```
@@ -29,6 +29,7 @@
 //! | [`simulate`] | time marching with divergence checks |
 //! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
+//! | [`stability`] | the linearised system there: eigenvalues, modes, stability derivatives, verdicts |
 //! | [`run`] | one case end to end: rest, running attitude, wave run, steady response |
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
@@ -57,6 +58,7 @@ pub mod roots;
 pub mod run;
 pub mod savitsky;
 pub mod simulate;
+pub mod stability;
 pub mod strip;
 pub mod sweep;
 pub mod units;

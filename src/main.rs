@@ -15,6 +15,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Run(args) => cli::run::run(args),
         Command::Calm(args) => cli::calm::run(args),
+        Command::Stability(args) => cli::stability::run(args),
         Command::Rao(args) => cli::rao::run(args),
         Command::Validate(args) => cli::validate::run(args),
         Command::Converge(args) => cli::converge::run(args),

@@ -17,11 +17,15 @@ use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningMo
 use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::{
     EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
-    running_attitude, steady_attitude,
+    steady_attitude,
 };
 use crate::io::case::Case;
 use crate::model::ModelOptions;
 use crate::simulate::{MarchError, MarchStats, march_with};
+use crate::stability::{
+    EigenVerdict, Linearisation, LinearisationError, StabilityError, StabilityOutcome,
+    running_condition,
+};
 use crate::waves::Wave;
 use serde::Serialize;
 use std::ops::ControlFlow;
@@ -32,6 +36,8 @@ use std::time::Instant as Clock;
 pub enum RunError {
     #[error("steady running attitude: {0}")]
     Equilibrium(#[from] EquilibriumError),
+    #[error("stability of the running attitude: {0}")]
+    Linearisation(#[from] LinearisationError),
     #[error("hull at rest: {0}")]
     Rest(EquilibriumError),
     #[error(transparent)]
@@ -66,9 +72,25 @@ pub struct EquilibriumReport {
     /// Hull at rest: depth of G (m) and trim (deg).
     pub rest_heave_m: f64,
     pub rest_trim_deg: f64,
-    /// Calm-march verdict: true only when the calm run settles (`verdict` says why not).
+    /// The deciding verdict: true only when the attitude is stable (`verdict` says why not).
     pub stable: bool,
+    /// The deciding verdict in the march's terms: the march's own under `stability = "march"`,
+    /// the eigenvalues' (stable → settles, porpoising → porpoises, divergent → diverged) under
+    /// `eigen` and `both`.
     pub verdict: Verdict,
+    /// How stability was judged (`[numerics] stability`).
+    pub stability_method: crate::stability::Method,
+    /// The eigenvalues' verdict (eigen and both): stable, porpoising or divergent.
+    pub eigen_verdict: Option<EigenVerdict>,
+    /// Frequency of the growing oscillation when the eigenvalues say porpoising (Hz).
+    pub porpoising_frequency_hz: Option<f64>,
+    /// The march's own verdict when it ran (march; eigen when the eigenvalues say unstable;
+    /// both).
+    pub march_verdict: Option<Verdict>,
+    /// Both: whether the eigenvalues at the march's starting root and the march agree.
+    pub verdicts_agree: Option<bool>,
+    /// The linearisation: Jacobian, eigenvalues, modes, stability derivatives (eigen, both).
+    pub linearisation: Option<Linearisation>,
     pub pitch_double_amplitude_deg: f64,
     pub heave_double_amplitude_m: f64,
     pub oscillation_period_s: Option<f64>,
@@ -144,12 +166,18 @@ pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
 pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
     let model = model_of(case);
     let rest = rest_attitude(case).map_err(RunError::Rest)?;
-    let ra = running_attitude(
+    let rc = running_condition(
         &model,
         case.numerics.integrator,
         case.numerics.dt_s,
         &PorpoisingSettings::default(),
-    )?;
+        case.numerics.stability,
+    )
+    .map_err(|e| match e {
+        StabilityError::Equilibrium(e) => RunError::Equilibrium(e),
+        StabilityError::Linearisation(e) => RunError::Linearisation(e),
+    })?;
+    let (ra, so): (_, StabilityOutcome) = (rc.running, rc.stability);
     let (eq, stab) = (ra.steady, ra.porpoising);
     let weight = model.weight_n();
     let e = &eq.evaluation;
@@ -176,6 +204,15 @@ pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
         settled_trim_deg: stab.mean_pitch_rad.to_degrees(),
         settled_heave_m: stab.mean_heave_m,
         first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),
+        stability_method: so.method,
+        eigen_verdict: so.eigen_verdict(),
+        porpoising_frequency_hz: so.linear.and_then(|l| l.porpoising_frequency_hz),
+        march_verdict: match so.method {
+            crate::stability::Method::March => Some(stab.verdict),
+            _ => so.march_verdict,
+        },
+        verdicts_agree: so.verdicts_agree,
+        linearisation: so.linear,
     };
     Ok((eq, report, stab))
 }

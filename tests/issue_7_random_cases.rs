@@ -152,6 +152,7 @@ fn error_class(e: &RunError) -> String {
             "error: no heave balance".into()
         }
         RunError::Rest(_) => "error: no rest attitude".into(),
+        RunError::Linearisation(_) => "error: linearisation".into(),
         RunError::March(m) => format!("error: march {}", march(m)),
         RunError::Analysis(_) => "error: response analysis".into(),
         RunError::Response { source, .. } => match source {

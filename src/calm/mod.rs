@@ -24,10 +24,13 @@ pub mod summary;
 pub use crate::equilibrium::porpoising::{
     self, PorpoisingReport, PorpoisingSettings, PorpoisingSettingsError, Verdict,
 };
-use crate::equilibrium::{Attitude, EquilibriumError, running_attitude};
+use crate::equilibrium::{Attitude, EquilibriumError};
 use crate::io::case::Case;
 use crate::run::{model_of, rest_attitude};
 use crate::savitsky::{SavitskyInput, SavitskyResult, savitsky};
+use crate::stability::{
+    EigenVerdict, Method as StabilityMethod, StabilityError, StabilityOutcome, running_condition,
+};
 use crate::sweep::{self, Outcome, SweepError};
 use crate::waves::Wave;
 use serde::{Deserialize, Serialize};
@@ -85,6 +88,16 @@ pub struct CalmRow {
     pub heave_double_amplitude_m: Option<f64>,
     /// Complete pitch cycles found after the transient.
     pub oscillation_cycles: Option<usize>,
+    /// How stability was judged: march, eigen or both (`[numerics] stability`).
+    pub stability_method: Option<StabilityMethod>,
+    /// The eigenvalues' verdict: stable, porpoising or divergent (eigen, both).
+    pub eigen_verdict: Option<EigenVerdict>,
+    /// Frequency of the growing oscillation when the eigenvalues say porpoising (Hz).
+    pub porpoising_frequency_hz: Option<f64>,
+    /// The march's own verdict when it ran.
+    pub march_verdict: Option<Verdict>,
+    /// Both: whether the eigenvalues and the march agree.
+    pub verdicts_agree: Option<bool>,
     /// Mean trim of the calm run after the transient (deg): where it settles or oscillates.
     pub settled_trim_deg: Option<f64>,
     /// Savitsky (1964) running trim (deg).
@@ -140,6 +153,11 @@ impl CalmRow {
             porpoising_period_s: None,
             heave_double_amplitude_m: None,
             oscillation_cycles: None,
+            stability_method: None,
+            eigen_verdict: None,
+            porpoising_frequency_hz: None,
+            march_verdict: None,
+            verdicts_agree: None,
             settled_trim_deg: None,
             savitsky_trim_deg: None,
             savitsky_cg_rise_over_beam: None,
@@ -169,6 +187,7 @@ struct ModelPart {
     /// for the reported one.
     first_root: Option<(f64, f64)>,
     stability: PorpoisingReport,
+    outcome: StabilityOutcome,
 }
 
 /// The case at one speed in calm water.
@@ -203,15 +222,18 @@ fn model_part(
     case: &Case,
     rest_heave_m: f64,
     settings: &PorpoisingSettings,
-) -> Result<ModelPart, EquilibriumError> {
+) -> Result<ModelPart, StabilityError> {
     let model = model_of(case);
-    // Report the equilibrium the calm run settles on (equilibrium::running_attitude).
-    let ra = running_attitude(
+    // Report the equilibrium the calm run settles on (equilibrium::running_attitude), its
+    // stability judged as the case says (stability::running_condition).
+    let rc = running_condition(
         &model,
         case.numerics.integrator,
         case.numerics.dt_s,
         settings,
+        case.numerics.stability,
     )?;
+    let (ra, outcome) = (rc.running, rc.stability);
     let (eq, stability) = (ra.steady, ra.porpoising);
     let w = model.weight_n();
     let e = &eq.evaluation;
@@ -228,6 +250,7 @@ fn model_part(
         wetted_keel_m: e.integrals.wetted_keel_m,
         first_root: ra.moved_from,
         stability,
+        outcome,
     })
 }
 
@@ -286,6 +309,15 @@ pub fn calm_row(
             row.porpoising_period_s = s.period_s;
             row.heave_double_amplitude_m = finite(s.heave_double_amplitude_m);
             row.oscillation_cycles = Some(s.cycles_found);
+            let o = &m.outcome;
+            row.stability_method = Some(o.method);
+            row.eigen_verdict = o.eigen_verdict();
+            row.porpoising_frequency_hz = o.linear.and_then(|l| l.porpoising_frequency_hz);
+            row.march_verdict = match o.method {
+                StabilityMethod::March => Some(s.verdict),
+                _ => o.march_verdict,
+            };
+            row.verdicts_agree = o.verdicts_agree;
             row.settled_trim_deg =
                 (s.verdict != Verdict::Diverged).then(|| s.mean_pitch_rad.to_degrees());
             if let Some(d) = &s.divergence {

@@ -82,6 +82,10 @@ pub struct CaseArgs {
     /// Simulated duration (s).
     #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub duration: Option<f64>,
+    /// How the calm attitude's stability is judged: eigen (default: eigenvalues of the
+    /// linearised system), march (the time-domain porpoising march) or both.
+    #[arg(long, value_name = "METHOD")]
+    pub stability: Option<String>,
 }
 
 impl CaseArgs {
@@ -125,6 +129,13 @@ impl CaseArgs {
         }
         if let Some(d) = self.duration {
             f.numerics.duration_s = Some(d);
+        }
+        if let Some(m) = &self.stability {
+            f.numerics.stability = m.parse().map_err(|_| CaseError::Invalid {
+                field: "--stability".into(),
+                value: m.clone(),
+                allowed: planing::stability::Method::NAMES.into(),
+            })?;
         }
         Ok(f)
     }

@@ -7,6 +7,7 @@ pub mod converge;
 pub mod rao;
 pub mod run;
 pub mod sections;
+pub mod stability;
 pub mod study_args;
 pub mod validate;
 
@@ -28,6 +29,10 @@ pub enum Command {
     /// Calm-water speed sweep: steady trim, CG rise and R_T/Δ beside Savitsky (1964), and
     /// whether the calm run porpoises; writes calm.csv, plots and summary.json.
     Calm(calm::CalmArgs),
+    /// Linear stability over speed (and LCG): eigenvalues, modes and verdicts at the calm
+    /// running attitude; writes stability.csv, root-locus and porpoising-boundary plots and
+    /// summary.json.
+    Stability(stability::StabilityArgs),
     /// Run a case over a grid of regular waves (λ/L, H/B); writes rao.csv and the seed's
     /// Figs 16–19 plot with Fridsma's and Zarnick's points.
     Rao(rao::RaoArgs),

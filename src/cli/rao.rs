@@ -52,6 +52,7 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         sections: args.sections,
         integrator: args.integrator.clone(),
         duration: args.duration,
+        stability: None,
     };
     let file = case_args.case_file()?;
     let study = RaoStudy {

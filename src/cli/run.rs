@@ -72,7 +72,12 @@ fn print_summary(s: &RunSummary) {
         e.friction_resistance_over_weight,
         e.wetted_keel_m
     );
-    if e.stable {
+    if e.stable && e.march_verdict.is_none() {
+        println!(
+            "stable: every eigenvalue of the linearised system is damped at trim {:.3}° (no calm march needed)",
+            e.trim_deg
+        );
+    } else if e.stable {
         println!(
             "stable: the calm run settles at trim {:.3}°",
             e.settled_trim_deg
@@ -86,6 +91,7 @@ fn print_summary(s: &RunSummary) {
                 .unwrap_or_default()
         );
     }
+    print_linear(e);
     if let Some(r) = &s.response {
         println!(
             "waves: heave RAO {:.3}, pitch RAO {:.3}, CG accel {:.3} g, bow accel {:.3} g (mean upward peaks over {} cycles)",
@@ -111,6 +117,36 @@ fn print_summary(s: &RunSummary) {
 }
 
 /// "100 stations" for uniform strips, "Gauss–Legendre, 10 nodes per wetted piece" otherwise.
+/// The eigen verdict and the modes, when the eigenvalues were computed.
+fn print_linear(e: &planing::run::EquilibriumReport) {
+    let Some(l) = &e.linearisation else {
+        return;
+    };
+    let mut line = format!("eigenvalues: {}", l.verdict);
+    if let Some(f) = l.porpoising_frequency_hz {
+        line.push_str(&format!(" at {f:.3} Hz"));
+    }
+    if let (Some(m), Some(agree)) = (e.march_verdict, e.verdicts_agree) {
+        line.push_str(&format!(
+            "; march: {m:?}{}",
+            if agree { " (agree)" } else { " (DISAGREE)" }
+        ));
+    }
+    println!("{line}");
+    for m in l.modes() {
+        println!(
+            "  mode λ = {:.3} {:+.3}i 1/s: ω_n {:.3} rad/s, ζ {:.4}, f_d {:.3} Hz, heave {:.0} % / pitch {:.0} %",
+            m.eigenvalue.re,
+            m.eigenvalue.im,
+            m.natural_frequency_rad_s,
+            m.damping_ratio,
+            m.damped_frequency_hz,
+            100.0 * m.heave_participation,
+            100.0 * m.pitch_participation
+        );
+    }
+}
+
 fn quadrature_label(q: &QuadratureChoice) -> String {
     match q {
         QuadratureChoice::Uniform { sections } => format!("{sections} stations"),

@@ -34,6 +34,7 @@ impl StudyCaseArgs {
             sections: None,
             integrator: None,
             duration: self.duration,
+            stability: None,
         }
         .case_file()
     }

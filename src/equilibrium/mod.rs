@@ -192,23 +192,34 @@ pub fn running_attitude(
     settings: &PorpoisingSettings,
 ) -> Result<RunningAttitude, EquilibriumError> {
     let first = steady_attitude(model)?;
+    Ok(running_attitude_from(model, first, scheme, dt_s, settings))
+}
+
+/// [`running_attitude`] from an already solved first root `first` (`steady_attitude(model)`).
+pub fn running_attitude_from(
+    model: &PlaningModel,
+    first: SteadyAttitude,
+    scheme: Scheme,
+    dt_s: f64,
+    settings: &PorpoisingSettings,
+) -> RunningAttitude {
     let porpoising = calm_march(model, first.attitude, scheme, dt_s, settings);
     if porpoising.verdict == Verdict::Settles
         && (porpoising.mean_pitch_rad - first.attitude.trim_rad).abs() > SETTLED_SHIFT_TOL_RAD
         && let Some(other) = attitude_near(model, porpoising.mean_pitch_rad)
     {
-        return Ok(RunningAttitude {
+        return RunningAttitude {
             steady: other,
             porpoising,
             moved_from: Some((
                 first.attitude.trim_rad,
                 first.evaluation.integrals.wetted_keel_m,
             )),
-        });
+        };
     }
-    Ok(RunningAttitude {
+    RunningAttitude {
         steady: first,
         porpoising,
         moved_from: None,
-    })
+    }
 }

@@ -7,6 +7,7 @@ use crate::hull::PrismaticHull;
 use crate::integrate::{AdaptiveSettings, Scheme};
 use crate::model::{AddedMassCoefficient, ModelOptions};
 use crate::simulate::Stepping;
+use crate::stability::Method as StabilityMethod;
 use crate::strip::QuadratureChoice;
 use crate::strip::gauss_legendre::MAX_NODES;
 use crate::units;
@@ -149,6 +150,9 @@ fn is_default_rtol(v: &f64) -> bool {
 fn is_default_atol(v: &f64) -> bool {
     *v == DEFAULT_ATOL
 }
+fn is_default_stability(m: &StabilityMethod) -> bool {
+    *m == StabilityMethod::default()
+}
 
 /// `[numerics]`, every key optional.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -186,6 +190,10 @@ pub struct NumericsSpec {
     /// Absolute tolerance of `dopri` per state component (m, rad, m/s, rad/s), > 0.
     #[serde(skip_serializing_if = "is_default_atol")]
     pub atol: f64,
+    /// How the calm running attitude's stability is judged: `"eigen"` (default: eigenvalues of
+    /// the linearised system), `"march"` (the time-domain porpoising march) or `"both"`.
+    #[serde(skip_serializing_if = "is_default_stability")]
+    pub stability: StabilityMethod,
 }
 
 impl Default for NumericsSpec {
@@ -203,6 +211,7 @@ impl Default for NumericsSpec {
             nodes_per_piece: DEFAULT_NODES_PER_PIECE,
             rtol: DEFAULT_RTOL,
             atol: DEFAULT_ATOL,
+            stability: StabilityMethod::default(),
         }
     }
 }
@@ -246,6 +255,8 @@ pub struct Numerics {
     pub quadrature: QuadratureChoice,
     /// Settings of the adaptive integrator (used when `integrator` is `dopri`).
     pub adaptive: AdaptiveSettings,
+    /// How the calm running attitude's stability is judged.
+    pub stability: StabilityMethod,
 }
 
 /// Largest step the adaptive integrator may take (s): a tenth of a second keeps several steps
@@ -635,6 +646,7 @@ impl CaseFile {
                 steady_tolerance: n.steady_tolerance,
                 quadrature,
                 adaptive,
+                stability: n.stability,
             },
             model: *m,
         })

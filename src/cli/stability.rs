@@ -1,0 +1,219 @@
+//! `planing stability`: eigenvalues, modes and verdicts of the calm running attitude over speed
+//! (and LCG); writes stability.csv, the root-locus and porpoising-boundary plots and
+//! summary.json.
+
+use super::case_args::CaseArgs;
+use anyhow::Result;
+use clap::Args;
+use planing::calm::speeds::{SpeedRange, SpeedUnit};
+use planing::io::case::{CaseError, CaseFile, Numerics};
+use planing::io::output::{create_dir, write_csv, write_json};
+use planing::rao::grid::parse_list;
+use planing::stability::sweep::{Onset, StabilityRow, onsets, sweep};
+use planing::stability::{Method, day_haag, plots};
+use serde::Serialize;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+pub struct StabilityArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Speeds as Fridsma's V/√L (knots/√feet): FROM:TO:STEP, e.g. 4:7:0.25.
+    #[arg(long, value_name = "FROM:TO:STEP", allow_negative_numbers = true)]
+    pub speeds: String,
+    /// LCGs from the transom (m): a list `0.40,0.44` or `FROM:TO:STEP`; default the case's.
+    #[arg(long, value_name = "LIST")]
+    pub lcg_from_transom_m: Option<String>,
+    /// Output directory (created); default out/<case name>-stability.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+const CSV_NAME: &str = "stability.csv";
+const SUMMARY_NAME: &str = "summary.json";
+
+fn invalid(field: &str, value: impl ToString, allowed: impl ToString) -> CaseError {
+    CaseError::Invalid {
+        field: field.to_owned(),
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
+
+/// summary.json of a stability sweep.
+#[derive(Serialize)]
+struct StabilitySummary<'a> {
+    version: &'static str,
+    command: &'static str,
+    case: &'a CaseFile,
+    numerics: &'a Numerics,
+    stability_method: Method,
+    speed_range: SpeedRange,
+    lcgs_from_transom_m: &'a [f64],
+    /// The lowest swept speed judged porpoising or divergent by the eigenvalues, over all LCGs.
+    lowest_porpoising_v_over_sqrt_l: Option<f64>,
+    /// Per LCG: the lowest porpoising speed, the stable speed below it and the interpolated
+    /// zero crossing of the largest real part.
+    onsets: &'a [Onset],
+    /// Where the linearisation's conventions are stated.
+    linearisation: &'static str,
+    day_haag_limit: &'static str,
+    rows: usize,
+    failures: usize,
+    /// With `both`: swept cases where the eigenvalues and the march disagree.
+    disagreements: usize,
+    files: Vec<String>,
+    wall_time_s: f64,
+}
+
+pub fn run(args: &StabilityArgs) -> Result<()> {
+    let clock = Instant::now();
+    let c = &args.case;
+    if c.source.speed_m_s.is_some() || c.source.v_over_sqrt_l.is_some() {
+        return Err(invalid(
+            "--speed-m-s/--v-over-sqrt-l",
+            "given",
+            "not with stability: give the speeds with --speeds",
+        )
+        .into());
+    }
+    if c.h_over_b.is_some() || c.lambda_over_l.is_some() {
+        return Err(invalid(
+            "--h-over-b/--lambda-over-l",
+            "given",
+            "not with stability: the running attitude is a calm-water one",
+        )
+        .into());
+    }
+    let range = SpeedRange::parse(&args.speeds, SpeedUnit::VOverSqrtL)
+        .map_err(|e| invalid("--speeds", format!("\"{}\"", args.speeds), e))?;
+    let mut file = c.case_file()?;
+    if file.wave.take().is_some() {
+        eprintln!("warning: the case's [wave] is ignored: stability is of the calm attitude");
+    }
+    let case = file.resolve()?;
+    let lcgs = match &args.lcg_from_transom_m {
+        Some(text) => parse_list("--lcg-from-transom-m", text)?,
+        None => vec![case.hull.lcg_from_transom_m],
+    };
+    let l = case.hull.length_m;
+    if let Some(bad) = lcgs.iter().find(|&&x| !(x > 0.0 && x < l)) {
+        return Err(invalid(
+            "--lcg-from-transom-m",
+            bad,
+            format!("inside the hull: > 0 and < L = {l} m"),
+        )
+        .into());
+    }
+    let speeds = range.speeds_m_s(l);
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-stability", case.name)));
+    let rows = sweep(&case, &speeds, &lcgs, case.numerics.stability)?;
+    let on = onsets(&rows);
+    create_dir(&out)?;
+    write_csv(&out.join(CSV_NAME), &rows)?;
+    let plot_files = plots::write_plots(&out, &case, &rows, &on)?;
+    let mut files = vec![CSV_NAME.to_owned()];
+    files.extend(
+        plot_files
+            .iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned())),
+    );
+    files.push(SUMMARY_NAME.to_owned());
+    let lowest = on
+        .iter()
+        .filter_map(|o| o.lowest_porpoising_v_over_sqrt_l)
+        .min_by(f64::total_cmp);
+    let failures = rows.iter().filter(|r| !r.error.is_empty()).count();
+    let disagreements = rows
+        .iter()
+        .filter(|r| r.verdicts_agree == Some(false))
+        .count();
+    for r in rows.iter().filter(|r| !r.error.is_empty()) {
+        eprintln!(
+            "warning: V/√L {:.2}, LCG {:.3} m: {}",
+            r.v_over_sqrt_l, r.lcg_from_transom_m, r.error
+        );
+    }
+    let summary = StabilitySummary {
+        version: env!("CARGO_PKG_VERSION"),
+        command: "stability",
+        case: &file,
+        numerics: &case.numerics,
+        stability_method: case.numerics.stability,
+        speed_range: range,
+        lcgs_from_transom_m: &lcgs,
+        lowest_porpoising_v_over_sqrt_l: lowest,
+        onsets: &on,
+        linearisation: "docs/stability.md; src/stability/linear.rs",
+        day_haag_limit: day_haag::SOURCE,
+        rows: rows.len(),
+        failures,
+        disagreements,
+        files,
+        wall_time_s: clock.elapsed().as_secs_f64(),
+    };
+    write_json(&out.join(SUMMARY_NAME), &summary)?;
+    print_table(&case.name, &rows);
+    for o in &on {
+        match (
+            o.lowest_porpoising_v_over_sqrt_l,
+            o.interpolated_v_over_sqrt_l,
+        ) {
+            (Some(v), Some(i)) => println!(
+                "LCG {:.3} m: porpoising from V/√L {v:.2} (Re λ crosses 0 at V/√L {i:.3})",
+                o.lcg_from_transom_m
+            ),
+            (Some(v), None) => println!(
+                "LCG {:.3} m: porpoising from V/√L {v:.2} (the lowest speed swept, or no stable speed below)",
+                o.lcg_from_transom_m
+            ),
+            _ => println!(
+                "LCG {:.3} m: stable at every speed swept",
+                o.lcg_from_transom_m
+            ),
+        }
+    }
+    println!(
+        "{} cases, {:.2} s wall; wrote {}",
+        rows.len(),
+        summary.wall_time_s,
+        out.display()
+    );
+    Ok(())
+}
+
+fn print_table(name: &str, rows: &[StabilityRow]) {
+    println!("{name}: eigenvalues of the linearised heave–pitch system at the calm attitude");
+    println!(
+        "{:>6} {:>7} {:>7} {:>11} | {:>22} | {:>22}",
+        "V/√L", "LCG m", "trim°", "verdict", "mode 1: f_d Hz, ζ", "mode 2: f_d Hz, ζ"
+    );
+    let cell = |f: Option<f64>, z: Option<f64>| match (f, z) {
+        (Some(f), Some(z)) => format!("{f:>9.3} {z:>+10.4}"),
+        _ => format!("{:>22}", "—"),
+    };
+    for r in rows {
+        println!(
+            "{:>6.2} {:>7.3} {:>7} {:>11} | {} | {}{}",
+            r.v_over_sqrt_l,
+            r.lcg_from_transom_m,
+            r.trim_deg
+                .map(|t| format!("{t:.3}"))
+                .unwrap_or_else(|| "—".into()),
+            r.verdict
+                .map(|v| v.to_string())
+                .unwrap_or_else(|| "—".into()),
+            cell(r.mode1_damped_frequency_hz, r.mode1_damping_ratio),
+            cell(r.mode2_damped_frequency_hz, r.mode2_damping_ratio),
+            match (r.march_verdict, r.verdicts_agree) {
+                (Some(m), Some(a)) =>
+                    format!(" | march {m:?}{}", if a { "" } else { " (DISAGREE)" }),
+                _ => String::new(),
+            }
+        );
+    }
+}

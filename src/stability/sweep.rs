@@ -1,0 +1,296 @@
+//! Eigenvalues and verdicts over speed and LCG: the engine of `planing stability`.
+//!
+//! Each (speed, LCG) job solves the calm running attitude, linearises there and judges it by
+//! the eigenvalues (and, with `both`, by the march too), in parallel through
+//! [`crate::sweep::run`] (progress bar). A job that fails (no attitude) is a row with its error.
+//! The onset of porpoising over speed is located two ways: the lowest swept speed judged
+//! porpoising, and the speed where the largest real part of the eigenvalues crosses zero
+//! between two swept speeds (linear interpolation), which is finer than the grid.
+
+use super::day_haag::{critical_trim_deg, sqrt_half_lift_coefficient};
+use super::linear::{EigenVerdict, Mode};
+use super::{Method, running_condition};
+use crate::calm::case_at_speed;
+use crate::equilibrium::{PorpoisingSettings, Verdict};
+use crate::io::case::Case;
+use crate::run::model_of;
+use crate::sweep::{self, Outcome, SweepError};
+use crate::units;
+use serde::{Deserialize, Serialize};
+
+/// One (speed, LCG) of the sweep: a row of stability.csv. Mode columns are sorted by natural
+/// frequency; a complex pair is one mode; empty where there are fewer modes or no attitude.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StabilityRow {
+    pub v_over_sqrt_l: f64,
+    pub speed_m_s: f64,
+    pub lcg_from_transom_m: f64,
+    pub trim_deg: Option<f64>,
+    /// √(C_Lβ/2), C_Lβ = Δ/(½ρU²B²) (Savitsky 1964).
+    pub sqrt_half_c_l_beta: f64,
+    /// Day & Haag's critical trim at this loading and the hull's deadrise (deg), where the
+    /// chart covers it (see `day_haag`).
+    pub day_haag_critical_trim_deg: Option<f64>,
+    /// stable | porpoising | divergent (eigenvalues).
+    pub verdict: Option<EigenVerdict>,
+    pub porpoising_frequency_hz: Option<f64>,
+    /// Largest real part over the eigenvalues (1/s).
+    pub max_real_part_1_s: Option<f64>,
+    pub mode1_real_1_s: Option<f64>,
+    pub mode1_imag_1_s: Option<f64>,
+    pub mode1_natural_frequency_rad_s: Option<f64>,
+    pub mode1_damped_frequency_hz: Option<f64>,
+    pub mode1_damping_ratio: Option<f64>,
+    pub mode1_heave_participation: Option<f64>,
+    pub mode2_real_1_s: Option<f64>,
+    pub mode2_imag_1_s: Option<f64>,
+    pub mode2_natural_frequency_rad_s: Option<f64>,
+    pub mode2_damped_frequency_hz: Option<f64>,
+    pub mode2_damping_ratio: Option<f64>,
+    pub mode2_heave_participation: Option<f64>,
+    pub mode3_real_1_s: Option<f64>,
+    pub mode3_imag_1_s: Option<f64>,
+    pub mode3_natural_frequency_rad_s: Option<f64>,
+    pub mode3_damped_frequency_hz: Option<f64>,
+    pub mode3_damping_ratio: Option<f64>,
+    pub mode3_heave_participation: Option<f64>,
+    pub mode4_real_1_s: Option<f64>,
+    pub mode4_imag_1_s: Option<f64>,
+    pub mode4_natural_frequency_rad_s: Option<f64>,
+    pub mode4_damped_frequency_hz: Option<f64>,
+    pub mode4_damping_ratio: Option<f64>,
+    pub mode4_heave_participation: Option<f64>,
+    /// The march's verdict and whether it agrees (with `both`).
+    pub march_verdict: Option<Verdict>,
+    pub verdicts_agree: Option<bool>,
+    /// Why there is no result.
+    pub error: String,
+}
+
+impl StabilityRow {
+    /// The modes present, as (re, im) of the eigenvalue with Im ≥ 0.
+    pub fn eigenvalues(&self) -> Vec<(f64, f64)> {
+        [
+            (self.mode1_real_1_s, self.mode1_imag_1_s),
+            (self.mode2_real_1_s, self.mode2_imag_1_s),
+            (self.mode3_real_1_s, self.mode3_imag_1_s),
+            (self.mode4_real_1_s, self.mode4_imag_1_s),
+        ]
+        .into_iter()
+        .filter_map(|(r, i)| Some((r?, i?)))
+        .collect()
+    }
+
+    fn set_mode(&mut self, k: usize, m: &Mode) {
+        let v = (
+            Some(m.eigenvalue.re),
+            Some(m.eigenvalue.im),
+            Some(m.natural_frequency_rad_s),
+            Some(m.damped_frequency_hz),
+            Some(m.damping_ratio),
+            Some(m.heave_participation),
+        );
+        let slots = match k {
+            0 => (
+                &mut self.mode1_real_1_s,
+                &mut self.mode1_imag_1_s,
+                &mut self.mode1_natural_frequency_rad_s,
+                &mut self.mode1_damped_frequency_hz,
+                &mut self.mode1_damping_ratio,
+                &mut self.mode1_heave_participation,
+            ),
+            1 => (
+                &mut self.mode2_real_1_s,
+                &mut self.mode2_imag_1_s,
+                &mut self.mode2_natural_frequency_rad_s,
+                &mut self.mode2_damped_frequency_hz,
+                &mut self.mode2_damping_ratio,
+                &mut self.mode2_heave_participation,
+            ),
+            2 => (
+                &mut self.mode3_real_1_s,
+                &mut self.mode3_imag_1_s,
+                &mut self.mode3_natural_frequency_rad_s,
+                &mut self.mode3_damped_frequency_hz,
+                &mut self.mode3_damping_ratio,
+                &mut self.mode3_heave_participation,
+            ),
+            _ => (
+                &mut self.mode4_real_1_s,
+                &mut self.mode4_imag_1_s,
+                &mut self.mode4_natural_frequency_rad_s,
+                &mut self.mode4_damped_frequency_hz,
+                &mut self.mode4_damping_ratio,
+                &mut self.mode4_heave_participation,
+            ),
+        };
+        (*slots.0, *slots.1, *slots.2, *slots.3, *slots.4, *slots.5) = v;
+    }
+}
+
+/// One job: a speed (m/s) and an LCG (m from the transom).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StabilityJob {
+    pub speed_m_s: f64,
+    pub lcg_from_transom_m: f64,
+}
+
+/// The case of one job: `case` at that speed in calm water with that LCG.
+pub fn case_of(case: &Case, job: &StabilityJob) -> Case {
+    let mut c = case_at_speed(case, job.speed_m_s);
+    c.hull.lcg_from_transom_m = job.lcg_from_transom_m;
+    c
+}
+
+/// The row of one job; `method` is eigen or both (march is treated as both: the eigenvalues
+/// are what this sweep reports).
+pub fn stability_row(case: &Case, job: &StabilityJob, method: Method) -> StabilityRow {
+    let c = case_of(case, job);
+    let model = model_of(&c);
+    let x = sqrt_half_lift_coefficient(
+        model.weight_n(),
+        c.water.density_kg_m3,
+        c.speed_m_s,
+        c.hull.beam_m,
+    );
+    let mut row = StabilityRow {
+        v_over_sqrt_l: units::v_over_sqrt_l_from_speed(c.speed_m_s, c.hull.length_m),
+        speed_m_s: c.speed_m_s,
+        lcg_from_transom_m: job.lcg_from_transom_m,
+        sqrt_half_c_l_beta: x,
+        day_haag_critical_trim_deg: critical_trim_deg(c.hull.deadrise_rad.to_degrees(), x),
+        ..StabilityRow::default()
+    };
+    let method = if method == Method::March {
+        Method::Both
+    } else {
+        method
+    };
+    match running_condition(
+        &model,
+        c.numerics.integrator,
+        c.numerics.dt_s,
+        &PorpoisingSettings::default(),
+        method,
+    ) {
+        Ok(rc) => {
+            row.trim_deg = Some(rc.running.steady.attitude.trim_rad.to_degrees());
+            if let Some(l) = rc.stability.linear {
+                row.verdict = Some(l.verdict);
+                row.porpoising_frequency_hz = l.porpoising_frequency_hz;
+                row.max_real_part_1_s = Some(l.max_real_part_1_s);
+                for (k, m) in l.modes().enumerate() {
+                    row.set_mode(k, m);
+                }
+            }
+            row.march_verdict = rc.stability.march_verdict;
+            row.verdicts_agree = rc.stability.verdicts_agree;
+        }
+        Err(e) => row.error = e.to_string(),
+    }
+    row
+}
+
+/// Run the sweep over every (speed, LCG) pair in parallel, speeds inner.
+pub fn sweep(
+    case: &Case,
+    speeds_m_s: &[f64],
+    lcgs_from_transom_m: &[f64],
+    method: Method,
+) -> Result<Vec<StabilityRow>, SweepError> {
+    let jobs: Vec<StabilityJob> = lcgs_from_transom_m
+        .iter()
+        .flat_map(|&l| {
+            speeds_m_s.iter().map(move |&u| StabilityJob {
+                speed_m_s: u,
+                lcg_from_transom_m: l,
+            })
+        })
+        .collect();
+    let outcomes = sweep::run(
+        &jobs,
+        |j| format!("{:.12e}@{:.12e}", j.speed_m_s, j.lcg_from_transom_m),
+        None,
+        false,
+        "stability",
+        |j| Ok(stability_row(case, j, method)),
+    )?;
+    Ok(outcomes
+        .into_iter()
+        .zip(&jobs)
+        .map(|(o, j)| match o {
+            Outcome::Done(r) => r,
+            Outcome::Failed(e) => StabilityRow {
+                speed_m_s: j.speed_m_s,
+                lcg_from_transom_m: j.lcg_from_transom_m,
+                error: e,
+                ..StabilityRow::default()
+            },
+        })
+        .collect())
+}
+
+/// Where porpoising sets in over speed at one LCG.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Onset {
+    pub lcg_from_transom_m: f64,
+    /// The lowest swept speed judged porpoising or divergent (V/√L).
+    pub lowest_porpoising_v_over_sqrt_l: Option<f64>,
+    /// The next lower swept speed, judged stable (V/√L).
+    pub next_lower_stable_v_over_sqrt_l: Option<f64>,
+    /// The speed where the largest real part crosses zero upward, interpolated linearly
+    /// between those two (V/√L), with the trim and √(C_Lβ/2) interpolated there.
+    pub interpolated_v_over_sqrt_l: Option<f64>,
+    pub interpolated_trim_deg: Option<f64>,
+    pub interpolated_sqrt_half_c_l_beta: Option<f64>,
+}
+
+/// The onset at each LCG of `rows` (in the order the LCGs first appear).
+pub fn onsets(rows: &[StabilityRow]) -> Vec<Onset> {
+    let mut lcgs: Vec<f64> = Vec::new();
+    for r in rows {
+        if !lcgs.contains(&r.lcg_from_transom_m) {
+            lcgs.push(r.lcg_from_transom_m);
+        }
+    }
+    lcgs.into_iter()
+        .map(|l| {
+            let mut at: Vec<&StabilityRow> = rows
+                .iter()
+                .filter(|r| r.lcg_from_transom_m == l && r.verdict.is_some())
+                .collect();
+            at.sort_by(|a, b| a.speed_m_s.total_cmp(&b.speed_m_s));
+            let first = at
+                .iter()
+                .position(|r| r.verdict != Some(EigenVerdict::Stable));
+            let mut o = Onset {
+                lcg_from_transom_m: l,
+                lowest_porpoising_v_over_sqrt_l: first.map(|i| at[i].v_over_sqrt_l),
+                next_lower_stable_v_over_sqrt_l: None,
+                interpolated_v_over_sqrt_l: None,
+                interpolated_trim_deg: None,
+                interpolated_sqrt_half_c_l_beta: None,
+            };
+            if let Some(i) = first.filter(|&i| i > 0) {
+                let (a, b) = (at[i - 1], at[i]);
+                o.next_lower_stable_v_over_sqrt_l = Some(a.v_over_sqrt_l);
+                if let (Some(ra), Some(rb), Some(ta), Some(tb)) = (
+                    a.max_real_part_1_s,
+                    b.max_real_part_1_s,
+                    a.trim_deg,
+                    b.trim_deg,
+                ) && ra < 0.0
+                    && rb > ra
+                {
+                    let f = (-ra / (rb - ra)).clamp(0.0, 1.0);
+                    let lerp = |x: f64, y: f64| x + f * (y - x);
+                    o.interpolated_v_over_sqrt_l = Some(lerp(a.v_over_sqrt_l, b.v_over_sqrt_l));
+                    o.interpolated_trim_deg = Some(lerp(ta, tb));
+                    o.interpolated_sqrt_half_c_l_beta =
+                        Some(lerp(a.sqrt_half_c_l_beta, b.sqrt_half_c_l_beta));
+                }
+            }
+            o
+        })
+        .collect()
+}
