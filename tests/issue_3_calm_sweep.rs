@@ -212,6 +212,9 @@ fn fridsma_j_porpoises_at_v_over_sqrt_l_6_and_the_threshold_is_honoured() {
     let mut file = presets::preset("fridsma-j").unwrap();
     file.numerics.sections = 100;
     file.numerics.dt_s = 0.002;
+    // The march's verdict and threshold are what this test holds (the eigenvalues at 100
+    // uniform stations are neutral within the strips' staircase here).
+    file.numerics.stability = planing::stability::Method::March;
     let case = file.resolve().unwrap();
     let u = speed_from_v_over_sqrt_l(6.0, case.hull.length_m);
     let settings = PorpoisingSettings::default();

@@ -50,7 +50,12 @@ fn preset_b_equilibrium_matches_a_long_calm_run() {
 #[test]
 fn small_deadrise_model_j_porpoises_in_calm_water() {
     // Deadrise 10° at V/√L 6: the seed reports porpoising at high speed for small deadrise.
-    let case = preset("fridsma-j").unwrap().resolve().unwrap();
+    // The march's verdict (`stability = "march"`): at the preset's 100 uniform stations the
+    // linearised system is neutral within the strips' staircase (ζ ≈ 4e-4, see
+    // consistency_eigen_march.rs), and the march sustains a limit cycle.
+    let mut file = preset("fridsma-j").unwrap();
+    file.numerics.stability = planing::stability::Method::March;
+    let case = file.resolve().unwrap();
     let (_, report, stab) = planing::run::calm_condition(&case).unwrap();
     assert!(
         !report.stable && stab.verdict == Verdict::Porpoises,

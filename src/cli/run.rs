@@ -77,6 +77,13 @@ fn print_summary(s: &RunSummary) {
             "stable: every eigenvalue of the linearised system is damped at trim {:.3}° (no calm march needed)",
             e.trim_deg
         );
+    } else if e.stable && e.march_verdict != Some(planing::equilibrium::Verdict::Settles) {
+        println!(
+            "stable by the eigenvalues at trim {:.3}°; the calm march does not settle ({:?}, pitch double amplitude {:.3}°)",
+            e.trim_deg,
+            e.march_verdict.unwrap_or(e.verdict),
+            e.pitch_double_amplitude_deg
+        );
     } else if e.stable {
         println!(
             "stable: the calm run settles at trim {:.3}°",

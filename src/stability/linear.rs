@@ -203,24 +203,27 @@ pub const STAIRCASE_STATIONS: usize = 8;
 pub const STAIRCASE_SAMPLES: usize = 64;
 
 /// The half-width h along component `j` over which the wetted keel of `calm` at `y0` changes
-/// by [`STAIRCASE_STATIONS`] strip widths `width_m` each way (found by doubling or halving from
-/// `h_start`; at most 16 halvings or doublings).
+/// each way by [`STAIRCASE_STATIONS`] strip widths `width_m`, or by a quarter of the wetted
+/// keel when that is less (coarse strips): found by doubling or halving from `h_start`, kept
+/// within `h_start/64 … 4 h_start` so the slope stays a local one.
 fn staircase_span(calm: &PlaningModel, y0: &State, j: usize, h_start: f64, width_m: f64) -> f64 {
-    let target = 2.0 * STAIRCASE_STATIONS as f64 * width_m;
+    let wetted = |y: &State| calm.evaluate(0.0, y).integrals.wetted_keel_m;
+    let each_way = (STAIRCASE_STATIONS as f64 * width_m).min(0.25 * wetted(y0));
+    let target = 2.0 * each_way;
     let change = |h: f64| {
         let (mut yp, mut ym) = (*y0, *y0);
         yp[j] += h;
         ym[j] -= h;
-        let w = |y: &State| calm.evaluate(0.0, y).integrals.wetted_keel_m;
-        (w(&yp) - w(&ym)).abs()
+        (wetted(&yp) - wetted(&ym)).abs()
     };
+    let (lo, hi) = (h_start / 64.0, 4.0 * h_start);
     let mut h = h_start;
     for _ in 0..16 {
         let c = change(h);
-        if c < target {
-            h *= 2.0;
-        } else if c > 2.0 * target {
-            h *= 0.5;
+        if c < target && h < hi {
+            h = (2.0 * h).min(hi);
+        } else if c > 2.0 * target && h > lo {
+            h = (0.5 * h).max(lo);
         } else {
             break;
         }
