@@ -9,6 +9,8 @@
 //! forces (`𝐌⁻¹ ∂R/∂y`) against a central difference of its own state derivative with a
 //! different step, with the smooth Gauss quadrature.
 
+#![allow(clippy::needless_range_loop)] // matrix entries indexed as the formulas write them
+
 use planing::dynamics::State;
 use planing::equilibrium::steady_attitude;
 use planing::io::case::QuadratureKind;
