@@ -13,10 +13,10 @@ pub use response::{
 };
 
 use crate::analysis::{AnalysisError, SteadyCriterion};
-use crate::dynamics::{Evaluation, HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::dynamics::{DEPTH, DEPTH_RATE, Evaluation, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::{
-    EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
+    Attitude, EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
     steady_attitude,
 };
 use crate::io::case::Case;
@@ -29,7 +29,7 @@ use crate::stability::{
 use crate::waves::Wave;
 use serde::Serialize;
 use std::ops::ControlFlow;
-use std::time::Instant as Clock;
+use std::time::Instant;
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]
@@ -58,7 +58,7 @@ pub enum RunError {
 pub struct EquilibriumReport {
     pub trim_deg: f64,
     /// z_G, depth of G below the calm surface (m, down).
-    pub heave_m: f64,
+    pub depth_m: f64,
     /// Rise of G above its position floating at rest (m, up).
     pub cg_rise_m: f64,
     pub cg_rise_over_beam: f64,
@@ -70,7 +70,7 @@ pub struct EquilibriumReport {
     pub wetted_keel_m: f64,
     pub wetted_keel_over_beam: f64,
     /// Hull at rest: depth of G (m) and trim (deg).
-    pub rest_heave_m: f64,
+    pub rest_depth_m: f64,
     pub rest_trim_deg: f64,
     /// The deciding verdict: true only when the attitude is stable (`verdict` says why not).
     pub stable: bool,
@@ -96,20 +96,25 @@ pub struct EquilibriumReport {
     pub oscillation_period_s: Option<f64>,
     /// Where the calm march settles (mean of its final window).
     pub settled_trim_deg: f64,
-    pub settled_heave_m: f64,
+    pub settled_depth_m: f64,
     /// When the calm run left the first root of the moment balance for another, that root's
     /// trim (deg); the reported attitude is the one it settled on.
     pub first_root_trim_deg: Option<f64>,
+    /// That first root's wetted keel length (m).
+    pub first_root_wetted_keel_m: Option<f64>,
 }
 
 /// One row of history.csv.
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct HistoryRow {
     pub t_s: f64,
-    pub heave_m: f64,
+    /// Rise of G above its calm running position (m, up).
+    pub rise_m: f64,
+    /// Depth of G below the calm surface, z_G (m, down).
     pub cg_depth_m: f64,
     pub pitch_deg: f64,
-    pub heave_vel_m_s: f64,
+    /// Upward velocity of G, −ż_G (m/s, up).
+    pub rise_rate_m_s: f64,
     pub pitch_rate_deg_s: f64,
     pub cg_accel_g: f64,
     pub bow_accel_g: f64,
@@ -162,48 +167,66 @@ pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
     steady_attitude(&rest)
 }
 
-/// The steady calm attitude of a case, its report against the hull at rest, and its stability.
+/// The steady calm attitude of a case, its report against the hull at rest, and its stability
+/// (the calm march with the default [`PorpoisingSettings`]).
 pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
-    let model = model_of(case);
     let rest = rest_attitude(case).map_err(RunError::Rest)?;
+    calm_condition_from_rest(case, &rest.attitude, &PorpoisingSettings::default()).map_err(|e| {
+        match e {
+            StabilityError::Equilibrium(e) => RunError::Equilibrium(e),
+            StabilityError::Linearisation(e) => RunError::Linearisation(e),
+        }
+    })
+}
+
+/// The calm running condition of `case` against the hull's attitude floating at rest `rest`,
+/// its stability judged as the case says (`[numerics] stability`; the march, when it runs, with
+/// `settings`): the one place the report's numbers are formed, for `run` and for the calm sweep
+/// (`calm::calm_row`) alike.
+pub fn calm_condition_from_rest(
+    case: &Case,
+    rest: &Attitude,
+    settings: &PorpoisingSettings,
+) -> Result<CalmCondition, StabilityError> {
+    let model = model_of(case);
+    // The equilibrium the calm run settles on (equilibrium::running_attitude), judged by
+    // stability::running_condition.
     let rc = running_condition(
         &model,
         case.numerics.integrator,
         case.numerics.dt_s,
-        &PorpoisingSettings::default(),
+        settings,
         case.numerics.stability,
-    )
-    .map_err(|e| match e {
-        StabilityError::Equilibrium(e) => RunError::Equilibrium(e),
-        StabilityError::Linearisation(e) => RunError::Linearisation(e),
-    })?;
+    )?;
     let (ra, so): (_, StabilityOutcome) = (rc.running, rc.stability);
     let (eq, stab) = (ra.steady, ra.porpoising);
     let weight = model.weight_n();
     let e = &eq.evaluation;
     let (st, ct) = eq.attitude.trim_rad.sin_cos();
-    let rise = rest.attitude.heave_m - eq.attitude.heave_m;
+    let rise = rest.depth_m - eq.attitude.depth_m;
     let report = EquilibriumReport {
         trim_deg: eq.attitude.trim_rad.to_degrees(),
-        heave_m: eq.attitude.heave_m,
+        depth_m: eq.attitude.depth_m,
         cg_rise_m: rise,
         cg_rise_over_beam: rise / case.hull.beam_m,
         resistance_n: e.resistance_n,
         resistance_over_weight: e.resistance_n / weight,
+        // MODEL.md "Totals": R_T = (F_h + F_cfd) sinθ + D cosθ.
         pressure_resistance_over_weight: (e.f_h_n + e.integrals.f_cfd_n) * st / weight,
         friction_resistance_over_weight: e.friction_n * ct / weight,
         wetted_keel_m: e.integrals.wetted_keel_m,
         wetted_keel_over_beam: e.integrals.wetted_keel_m / case.hull.beam_m,
-        rest_heave_m: rest.attitude.heave_m,
-        rest_trim_deg: rest.attitude.trim_rad.to_degrees(),
+        rest_depth_m: rest.depth_m,
+        rest_trim_deg: rest.trim_rad.to_degrees(),
         stable: stab.verdict == Verdict::Settles,
         verdict: stab.verdict,
         pitch_double_amplitude_deg: stab.pitch_double_amplitude_rad.to_degrees(),
         heave_double_amplitude_m: stab.heave_double_amplitude_m,
         oscillation_period_s: stab.period_s,
         settled_trim_deg: stab.mean_pitch_rad.to_degrees(),
-        settled_heave_m: stab.mean_heave_m,
+        settled_depth_m: stab.mean_depth_m,
         first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),
+        first_root_wetted_keel_m: ra.moved_from.map(|(_, wk)| wk),
         stability_method: so.method,
         eigen_verdict: so.eigen_verdict(),
         porpoising_frequency_hz: so.linear.and_then(|l| l.porpoising_frequency_hz),
@@ -224,7 +247,7 @@ pub type CalmCondition = (SteadyAttitude, EquilibriumReport, PorpoisingReport);
 
 /// Run a case: calm condition, then the time march (calm or in waves) and its response.
 pub fn run_case(case: &Case) -> Result<RunResult, RunError> {
-    let clock = Clock::now();
+    let clock = Instant::now();
     let calm = calm_condition(case)?;
     let mut result = run_case_with(case, calm)?;
     result.wall_time_s = clock.elapsed().as_secs_f64();
@@ -243,12 +266,12 @@ pub fn steady_criterion(case: &Case) -> Option<SteadyCriterion> {
 /// Run a case from its already computed calm condition (which must be `calm_condition(case)`
 /// or that of a case differing only in its wave). The wall time covers the march and analysis.
 pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunError> {
-    let clock = Clock::now();
+    let clock = Instant::now();
     let (eq, report, stability) = calm;
     let mut model = model_of(case);
     let n = &case.numerics;
     let steps = (n.duration_s / n.dt_s).round() as u64;
-    let y0: State = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+    let y0: State = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
     let bow_x = case.hull.bow_gauge_x_m();
     let g = case.water.gravity_m_s2;
     let mut signals = Signals::default();
@@ -265,7 +288,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
     }
     let mut history = Vec::with_capacity(cap / n.output_every_steps as usize + 1);
     let mut step = 0u64;
-    let z_eq = eq.attitude.heave_m;
+    let z_eq = eq.attitude.depth_m;
     let wave = case.wave;
     let ramp_s = n.ramp_s;
     let mut tracker = match case.wave {
@@ -293,8 +316,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
     let (y_end, stats) = march_with(&mut model, &n.stepping(), 0.0, y0, steps, |s| {
         let e: &Evaluation = s.evaluation;
         let y = s.state;
-        let cg_up = -e.z_ddot_m_s2 / g;
-        let bow_up = -PlaningModel::station_acceleration_m_s2(bow_x, y[PITCH], e) / g;
+        let (cg_up, bow_up) = PlaningModel::upward_accelerations_g(bow_x, g, y[PITCH], e);
         let zeta = wave
             .at(
                 case.speed_m_s * s.t_s,
@@ -307,7 +329,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
             return ControlFlow::Break(());
         }
         signals.t_s.push(s.t_s);
-        signals.heave_up_m.push(z_eq - y[HEAVE]);
+        signals.heave_up_m.push(z_eq - y[DEPTH]);
         signals.pitch_rad.push(y[PITCH]);
         signals.cg_accel_g.push(cg_up);
         signals.bow_accel_g.push(bow_up);
@@ -315,10 +337,10 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         if step.is_multiple_of(n.output_every_steps) {
             history.push(HistoryRow {
                 t_s: s.t_s,
-                heave_m: z_eq - y[HEAVE],
-                cg_depth_m: y[HEAVE],
+                rise_m: z_eq - y[DEPTH],
+                cg_depth_m: y[DEPTH],
                 pitch_deg: y[PITCH].to_degrees(),
-                heave_vel_m_s: -y[HEAVE_VEL],
+                rise_rate_m_s: -y[DEPTH_RATE],
                 pitch_rate_deg_s: y[PITCH_RATE].to_degrees(),
                 cg_accel_g: cg_up,
                 bow_accel_g: bow_up,
@@ -333,7 +355,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
         }
         step += 1;
         if let Some(tr) = tracker.as_mut() {
-            match tr.push(s.t_s, z_eq - y[HEAVE], y[PITCH], cg_up, bow_up) {
+            match tr.push(s.t_s, z_eq - y[DEPTH], y[PITCH], cg_up, bow_up) {
                 Ok(true) => return ControlFlow::Break(()),
                 Ok(false) => {}
                 Err(err) => {

@@ -167,7 +167,7 @@ fn planing_jacobian_agrees_with_a_difference_of_the_state_derivative_at_another_
         let model = model_of(&case);
         let eq = steady_attitude(&model).unwrap();
         let lin = linearise(&model, eq.attitude).unwrap();
-        let y0 = [eq.attitude.heave_m, eq.attitude.trim_rad, 0.0, 0.0];
+        let y0 = [eq.attitude.depth_m, eq.attitude.trim_rad, 0.0, 0.0];
         let b = case.hull.beam_m;
         let w = (case.water.gravity_m_s2 / b).sqrt();
         let h0 = [0.002 * b, 0.001, 0.002 * b * w, 0.001 * w];

@@ -9,12 +9,15 @@
 //!
 //! | file | concept |
 //! |---|---|
-//! | `attitude.rs` | which steady attitude is reported when the model has two |
 //! | `speeds.rs` | `FROM:TO:STEP` ranges, the below-planing warning |
-//! | `porpoising.rs` | the calm march and its settles/porpoises verdict |
 //! | `measured.rs` | Fridsma's measured calm-water points (compiled-in data file) |
 //! | `plots.rs` | trim, CG rise/B and R_T/Δ against V/√L |
 //! | `summary.rs` | the sweep's summary (settings, lowest porpoising speed, wall time) |
+//!
+//! Which steady attitude is reported when the model has two (`equilibrium/roots_near.rs`,
+//! [`crate::equilibrium::running_attitude`]), the calm march and its settles/porpoises verdict
+//! (`equilibrium/porpoising.rs`) and each row's model numbers
+//! ([`crate::run::calm_condition_from_rest`], shared with `planing run`) live outside this module.
 
 pub mod measured;
 pub mod plots;
@@ -26,11 +29,9 @@ pub use crate::equilibrium::porpoising::{
 };
 use crate::equilibrium::{Attitude, EquilibriumError};
 use crate::io::case::Case;
-use crate::run::{model_of, rest_attitude};
+use crate::run::{calm_condition_from_rest, rest_attitude};
 use crate::savitsky::{SavitskyInput, SavitskyResult, savitsky};
-use crate::stability::{
-    EigenVerdict, Method as StabilityMethod, StabilityError, StabilityOutcome, running_condition,
-};
+use crate::stability::{EigenVerdict, Method as StabilityMethod};
 use crate::sweep::{self, Outcome, SweepError};
 use crate::waves::Wave;
 use serde::{Deserialize, Serialize};
@@ -177,19 +178,6 @@ impl CalmRow {
     }
 }
 
-/// The model's part of a row.
-struct ModelPart {
-    trim_rad: f64,
-    cg_rise_m: f64,
-    resistance: (f64, f64, f64),
-    wetted_keel_m: f64,
-    /// Trim (rad) and wetted keel (m) of the solver's first root, when the calm run left it
-    /// for the reported one.
-    first_root: Option<(f64, f64)>,
-    stability: PorpoisingReport,
-    outcome: StabilityOutcome,
-}
-
 /// The case at one speed in calm water.
 pub fn case_at_speed(case: &Case, speed_m_s: f64) -> Case {
     let mut c = case.clone();
@@ -216,89 +204,49 @@ pub fn savitsky_input(case: &Case) -> SavitskyInput {
     }
 }
 
-/// The model's steady attitude at `case`'s speed, its CG rise above the rest depth
-/// `rest_heave_m`, resistance parts and calm-march verdict.
-fn model_part(
-    case: &Case,
-    rest_heave_m: f64,
-    settings: &PorpoisingSettings,
-) -> Result<ModelPart, StabilityError> {
-    let model = model_of(case);
-    // Report the equilibrium the calm run settles on (equilibrium::running_attitude), its
-    // stability judged as the case says (stability::running_condition).
-    let rc = running_condition(
-        &model,
-        case.numerics.integrator,
-        case.numerics.dt_s,
-        settings,
-        case.numerics.stability,
-    )?;
-    let (ra, outcome) = (rc.running, rc.stability);
-    let (eq, stability) = (ra.steady, ra.porpoising);
-    let w = model.weight_n();
-    let e = &eq.evaluation;
-    let (st, ct) = eq.attitude.trim_rad.sin_cos();
-    Ok(ModelPart {
-        trim_rad: eq.attitude.trim_rad,
-        cg_rise_m: rest_heave_m - eq.attitude.heave_m,
-        // MODEL.md "Totals": R_T = (F_h + F_cfd) sinθ + D cosθ.
-        resistance: (
-            e.resistance_n / w,
-            (e.f_h_n + e.integrals.f_cfd_n) * st / w,
-            e.friction_n * ct / w,
-        ),
-        wetted_keel_m: e.integrals.wetted_keel_m,
-        first_root: ra.moved_from,
-        stability,
-        outcome,
-    })
-}
-
-/// One row: the model and Savitsky at `case`'s speed (calm water). `rest_heave_m` is the depth
-/// of G with the hull floating at rest ([`rest_attitude`]); `particulars` labels the row.
+/// One row: the model and Savitsky at `case`'s speed (calm water). `rest` is the attitude of
+/// the hull floating at rest ([`rest_attitude`]), the datum of both CG rises; `particulars`
+/// labels the row. The model's numbers are [`calm_condition_from_rest`]'s, the run command's.
 pub fn calm_row(
     case: &Case,
-    rest_heave_m: f64,
+    rest: &Attitude,
     settings: &PorpoisingSettings,
     particulars: &str,
 ) -> CalmRow {
     let b = case.hull.beam_m;
     let finite = |x: f64| x.is_finite().then_some(x);
-    let model = model_part(case, rest_heave_m, settings);
+    let model = calm_condition_from_rest(case, rest, settings);
     let sav = savitsky(&savitsky_input(case));
     let mut row = CalmRow::blank(case, particulars);
     match model {
-        Ok(m) => {
-            let s = &m.stability;
+        Ok((_, r, s)) => {
             let da_deg = finite(s.pitch_double_amplitude_rad.to_degrees());
-            row.trim_deg = Some(m.trim_rad.to_degrees());
-            row.cg_rise_m = Some(m.cg_rise_m);
-            row.cg_rise_over_beam = Some(m.cg_rise_m / b);
-            row.resistance_over_weight = Some(m.resistance.0);
-            row.pressure_resistance_over_weight = Some(m.resistance.1);
-            row.friction_resistance_over_weight = Some(m.resistance.2);
-            row.wetted_keel_over_beam = Some(m.wetted_keel_m / b);
+            row.trim_deg = Some(r.trim_deg);
+            row.cg_rise_m = Some(r.cg_rise_m);
+            row.cg_rise_over_beam = Some(r.cg_rise_over_beam);
+            row.resistance_over_weight = Some(r.resistance_over_weight);
+            row.pressure_resistance_over_weight = Some(r.pressure_resistance_over_weight);
+            row.friction_resistance_over_weight = Some(r.friction_resistance_over_weight);
+            row.wetted_keel_over_beam = Some(r.wetted_keel_over_beam);
             let l = case.hull.length_m;
-            let bow = m.wetted_keel_m >= l * (1.0 - BOW_IMMERSED_TOL);
+            let bow = r.wetted_keel_m >= l * (1.0 - BOW_IMMERSED_TOL);
             row.bow_immersed = Some(bow);
             let mut notes = Vec::new();
-            if let Some((t, wk)) = m.first_root {
+            if let (Some(t_deg), Some(wk)) = (r.first_root_trim_deg, r.first_root_wetted_keel_m) {
                 notes.push(format!(
-                    "the first steady root, trim {:.3}° (wetted keel {wk:.4} m{}), is left by the calm run, which settles on the equilibrium at {:.3}° reported here",
-                    t.to_degrees(),
+                    "the first steady root, trim {t_deg:.3}° (wetted keel {wk:.4} m{}), is left by the calm run, which settles on the equilibrium at {:.3}° reported here",
                     if wk >= l * (1.0 - BOW_IMMERSED_TOL) {
                         ", keel wet to the bow"
                     } else {
                         ""
                     },
-                    m.trim_rad.to_degrees()
+                    r.trim_deg
                 ));
             }
             if bow {
                 notes.push(format!(
                     "keel wet to the bow (wetted keel {:.4} m = L {l} m) at trim {:.3}°: the prismatic model has no bow shape, so this attitude is outside what it describes",
-                    m.wetted_keel_m,
-                    m.trim_rad.to_degrees()
+                    r.wetted_keel_m, r.trim_deg
                 ));
             }
             row.model_notes = notes.join("; ");
@@ -309,15 +257,11 @@ pub fn calm_row(
             row.porpoising_period_s = s.period_s;
             row.heave_double_amplitude_m = finite(s.heave_double_amplitude_m);
             row.oscillation_cycles = Some(s.cycles_found);
-            let o = &m.outcome;
-            row.stability_method = Some(o.method);
-            row.eigen_verdict = o.eigen_verdict();
-            row.porpoising_frequency_hz = o.linear.and_then(|l| l.porpoising_frequency_hz);
-            row.march_verdict = match o.method {
-                StabilityMethod::March => Some(s.verdict),
-                _ => o.march_verdict,
-            };
-            row.verdicts_agree = o.verdicts_agree;
+            row.stability_method = Some(r.stability_method);
+            row.eigen_verdict = r.eigen_verdict;
+            row.porpoising_frequency_hz = r.porpoising_frequency_hz;
+            row.march_verdict = r.march_verdict;
+            row.verdicts_agree = r.verdicts_agree;
             row.settled_trim_deg =
                 (s.verdict != Verdict::Diverged).then(|| s.mean_pitch_rad.to_degrees());
             if let Some(d) = &s.divergence {
@@ -327,16 +271,16 @@ pub fn calm_row(
         Err(e) => row.error = format!("steady running attitude: {e}"),
     }
     match sav {
-        Ok(r) => fill_savitsky(&mut row, &r, rest_heave_m, b),
+        Ok(r) => fill_savitsky(&mut row, &r, rest.depth_m, b),
         Err(e) => row.savitsky_notes = format!("no Savitsky prediction: {e}"),
     }
     row
 }
 
-fn fill_savitsky(row: &mut CalmRow, r: &SavitskyResult, rest_heave_m: f64, b: f64) {
+fn fill_savitsky(row: &mut CalmRow, r: &SavitskyResult, rest_depth_m: f64, b: f64) {
     let w = r.resistance_n / r.resistance_over_weight;
     row.savitsky_trim_deg = Some(r.trim_rad.to_degrees());
-    row.savitsky_cg_rise_over_beam = Some(r.cg_rise_m(rest_heave_m) / b);
+    row.savitsky_cg_rise_over_beam = Some(r.cg_rise_m(rest_depth_m) / b);
     row.savitsky_resistance_over_weight = Some(r.resistance_over_weight);
     row.savitsky_pressure_resistance_over_weight = Some(r.pressure_resistance_n / w);
     row.savitsky_friction_resistance_over_weight = Some(r.friction_resistance_n / w);
@@ -401,7 +345,7 @@ pub fn sweep(
         |&u| {
             Ok(calm_row(
                 &case_at_speed(case, u),
-                rest.heave_m,
+                &rest,
                 settings,
                 particulars,
             ))

@@ -1,6 +1,6 @@
 //! Time integrators for first-order ODE systems `y' = f(t, y)` with a small fixed-size state.
 //!
-//! The simulator's state is `[z_G, θ, ż_G, θ̇]` (heave, pitch, heave velocity, pitch rate),
+//! The simulator's state is `[z_G, θ, ż_G, θ̇]` (depth of G, down; pitch, bow up; their rates),
 //! so every integrator here is generic over the state length `N` with `[f64; N]` arrays and
 //! makes no heap allocation per step.
 //!
@@ -14,6 +14,10 @@
 //! | `rk4` | `rk4.rs` | classical Runge–Kutta | 4 | 4 |
 //! | `rkm` | `rkm.rs` | Runge–Kutta–Merson, 4th-order solution propagated | 4 | 5 |
 //! | `rkf` | `rkf.rs` | Runge–Kutta–Fehlberg 4(5), 4th-order solution propagated | 4 | 6 |
+//!
+//! The explicit Runge–Kutta schemes (PCE, RK4, RKM, RKF and Dormand–Prince) are Butcher
+//! tableaus in `tableau.rs` evaluated by one stage driver there; their files hold the
+//! [`StepRule`] and what is particular to each (the propagated solution, the error estimate).
 //!
 //! An adaptive Dormand–Prince 5(4) integrator with error control ([`AdaptiveStepper`],
 //! `adaptive.rs`) is the "natural step beyond the seed" MODEL.md names; as [`Scheme::Dopri`]
@@ -32,6 +36,7 @@ mod rk4;
 mod rkf;
 mod rkm;
 mod scheme;
+mod tableau;
 
 #[cfg(test)]
 mod tests;

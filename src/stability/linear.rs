@@ -59,7 +59,7 @@
 use super::complex::Complex;
 use super::eigen::{EigenError, EigenPair, Matrix4, eigen4};
 use super::jacobian::{Jacobian, central_jacobian, fitted_slope};
-use crate::dynamics::{HEAVE, HEAVE_VEL, PITCH, PITCH_RATE, PlaningModel, State};
+use crate::dynamics::{DEPTH, DEPTH_RATE, PITCH, PITCH_RATE, PlaningModel, State};
 use crate::equilibrium::Attitude;
 use crate::strip::Quadrature;
 use crate::waves::Wave;
@@ -153,7 +153,7 @@ pub struct StabilityDerivatives {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Linearisation {
     pub trim_rad: f64,
-    pub heave_m: f64,
+    pub depth_m: f64,
     /// J = ∂ẏ/∂y, row-major in (z_G, θ, ż_G, θ̇).
     pub jacobian: Matrix4,
     /// Central-difference steps (m, rad, m/s, rad/s) and their relative error estimates.
@@ -249,13 +249,13 @@ pub fn state_jacobian(model: &PlaningModel, y0: &State, h0: Option<[f64; 4]>) ->
 /// balance), find its eigenvalues and modes, and judge it.
 pub fn linearise(model: &PlaningModel, at: Attitude) -> Result<Linearisation, LinearisationError> {
     let calm = model.with_wave(Wave::Calm);
-    let y0: State = [at.heave_m, at.trim_rad, 0.0, 0.0];
+    let y0: State = [at.depth_m, at.trim_rad, 0.0, 0.0];
     let h0 = ladder_start(&calm);
     let mut dr = central_jacobian(|y| forces(&calm, y), &y0, &h0);
     if let Quadrature::Uniform(strips) = &calm.quadrature {
         // Uniform strips: the position columns by a fitted slope spanning the stations the
         // wetted keel crosses (module docs, "Uniform strips").
-        for j in [HEAVE, PITCH] {
+        for j in [DEPTH, PITCH] {
             let h = staircase_span(&calm, &y0, j, h0[j], strips.width_m());
             let col = fitted_slope(|y| forces(&calm, y), &y0, j, h, STAIRCASE_SAMPLES);
             dr.d[0][j] = col[0];
@@ -268,23 +268,23 @@ pub fn linearise(model: &PlaningModel, at: Attitude) -> Result<Linearisation, Li
     let mm = e0.mass_matrix;
     // 𝐌⁻¹ ∂R/∂y, column by column.
     let mut jac = [[0.0; 4]; 4];
-    jac[HEAVE][HEAVE_VEL] = 1.0;
+    jac[DEPTH][DEPTH_RATE] = 1.0;
     jac[PITCH][PITCH_RATE] = 1.0;
     for j in 0..4 {
         let [a, b] = mm.solve([dr.d[0][j], dr.d[1][j]]);
-        jac[HEAVE_VEL][j] = a;
+        jac[DEPTH_RATE][j] = a;
         jac[PITCH_RATE][j] = b;
     }
     let ct = at.trim_rad.cos();
     let ig = &e0.integrals;
     let dim = Derivatives {
-        z_z: dr.d[0][HEAVE],
+        z_z: dr.d[0][DEPTH],
         z_theta: dr.d[0][PITCH],
-        z_zdot: dr.d[0][HEAVE_VEL],
+        z_zdot: dr.d[0][DEPTH_RATE],
         z_thetadot: dr.d[0][PITCH_RATE],
-        m_z: dr.d[1][HEAVE],
+        m_z: dr.d[1][DEPTH],
         m_theta: dr.d[1][PITCH],
-        m_zdot: dr.d[1][HEAVE_VEL],
+        m_zdot: dr.d[1][DEPTH_RATE],
         m_thetadot: dr.d[1][PITCH_RATE],
         z_zddot: -ig.c_a * ct * ct,
         z_thetaddot: ig.c_d * ct,
@@ -302,7 +302,7 @@ pub fn linearise(model: &PlaningModel, at: Attitude) -> Result<Linearisation, Li
     let (verdict, porpoising_frequency_hz) = verdict_of(&pairs);
     Ok(Linearisation {
         trim_rad: at.trim_rad,
-        heave_m: at.heave_m,
+        depth_m: at.depth_m,
         jacobian: jac,
         fd_step: dr.step,
         fd_relative_error: dr.relative_error,
@@ -361,7 +361,7 @@ pub fn modes_of(pairs: &[EigenPair; 4], mass_kg: f64, inertia_kg_m2: f64) -> [Op
         .map(|p| {
             let l = p.value;
             let wn = l.abs();
-            let ez = mass_kg * p.vector[HEAVE].norm_sqr();
+            let ez = mass_kg * p.vector[DEPTH].norm_sqr();
             let et = inertia_kg_m2 * p.vector[PITCH].norm_sqr();
             let total = ez + et;
             let heave = if total > 0.0 { ez / total } else { 0.5 };

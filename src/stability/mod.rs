@@ -140,7 +140,7 @@ fn not_marched(steady: &SteadyAttitude) -> PorpoisingReport {
         cycles_found: 0,
         growth_ratio: None,
         mean_pitch_rad: steady.attitude.trim_rad,
-        mean_heave_m: steady.attitude.heave_m,
+        mean_depth_m: steady.attitude.depth_m,
         divergence: None,
     }
 }
