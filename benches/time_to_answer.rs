@@ -4,6 +4,8 @@
 //! - `calm_root`: the hull at rest and the steady calm attitude (the nested root finds).
 //! - `stability_march`: the time-domain porpoising check, a 20 s calm march after a 0.2° kick
 //!   (what `--stability march` runs).
+//! - `stability_eigen`: the linearisation at that attitude, its eigenvalues and modes (what
+//!   the default `--stability eigen` runs; the march runs only when they say unstable).
 //! - `wave_march`: the wave run from the calm condition, stopping once steady, with its
 //!   signals, history and response analysis (`run_case_with`).
 //! - `output`: history.csv and summary.json written (through a temporary file and a rename).
@@ -16,6 +18,7 @@ use planing::equilibrium::{PorpoisingSettings, calm_march, steady_attitude};
 use planing::io::output::{write_csv, write_json};
 use planing::io::summary::RunSummary;
 use planing::run::{calm_condition, model_of, rest_attitude, run_case, run_case_with};
+use planing::stability::linearise;
 
 fn main() {
     divan::main();
@@ -54,6 +57,14 @@ fn stability_march(bencher: Bencher) {
             &settings,
         )
     });
+}
+
+#[divan::bench(sample_count = 20, sample_size = 1)]
+fn stability_eigen(bencher: Bencher) {
+    let case = case();
+    let model = model_of(&case);
+    let eq = steady_attitude(&model).expect("preset B has a calm attitude");
+    bencher.bench_local(|| linearise(&model, divan::black_box(eq.attitude)).expect("linearised"));
 }
 
 #[divan::bench(sample_count = 20, sample_size = 1)]

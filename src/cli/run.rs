@@ -38,9 +38,16 @@ pub fn run(args: &RunArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&case.name));
     create_dir(&out)?;
-    write_csv(&out.join("history.csv"), &result.history)?;
+    // The two files are written side by side: each is flushed to disk before its rename, and
+    // the two flushes overlap instead of queueing (most of the output's time).
     let summary = RunSummary::new(&file, &result);
-    write_json(&out.join("summary.json"), &summary)?;
+    let (history, json) = std::thread::scope(|s| {
+        let h = s.spawn(|| write_csv(&out.join("history.csv"), &result.history));
+        let j = write_json(&out.join("summary.json"), &summary);
+        (h.join().expect("the history writer does not panic"), j)
+    });
+    history?;
+    json?;
     // The case's own warnings were printed before the run; the rest come from the run.
     for w in summary.warnings.iter().skip(check_case(&case).len()) {
         eprintln!("warning: {}", w.message);
