@@ -8,7 +8,8 @@
 //!   the default `--stability eigen` runs; the march runs only when they say unstable).
 //! - `wave_march`: the wave run from the calm condition, stopping once steady, with its
 //!   signals, history and response analysis (`run_case_with`).
-//! - `output`: history.csv and summary.json written (through a temporary file and a rename).
+//! - `output`: history.csv and summary.json written side by side, as `planing run` does (each
+//!   through a temporary file, a flush to disk and a rename).
 //! - `run_case_whole`: all of it but the output, as `planing run` computes it.
 
 mod common;
@@ -85,10 +86,14 @@ fn output(bencher: Bencher) {
     let result = run_case(&case).expect("preset B runs");
     let dir = std::env::temp_dir().join(format!("planing-bench-output-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temporary directory");
+    // As `planing run` writes them: side by side, so the two flushes to disk overlap.
     bencher.bench_local(|| {
-        write_csv(&dir.join("history.csv"), &result.history).expect("history written");
         let summary = RunSummary::new(&file, &result);
-        write_json(&dir.join("summary.json"), &summary).expect("summary written");
+        std::thread::scope(|s| {
+            let h = s.spawn(|| write_csv(&dir.join("history.csv"), &result.history));
+            write_json(&dir.join("summary.json"), &summary).expect("summary written");
+            h.join().unwrap().expect("history written");
+        });
     });
     let _ = std::fs::remove_dir_all(&dir);
 }
