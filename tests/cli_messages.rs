@@ -68,9 +68,13 @@ fn a_calm_run_that_has_not_settled_is_not_called_porpoising() {
         .replace("gyradius_m = 3.0", "gyradius_m = 9.0");
     let case = dir.path().join("k9.toml");
     std::fs::write(&case, text).unwrap();
+    // The march's own verdict and wording (`--stability march`): the eigenvalues, the default
+    // judge, call this hull porpoising (a slow 0.33 Hz pitch mode with ζ ≈ −0.03) where the
+    // 20 s march sees too few cycles to decide.
     let a = planing()
         .arg("run")
         .arg(&case)
+        .args(["--stability", "march"])
         .arg("--out")
         .arg(dir.path().join("o"))
         .assert()
