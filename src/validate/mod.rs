@@ -5,8 +5,9 @@
 //!
 //! Models are the seed's Table 1 presets. The data README asks that a comparison with Fridsma's
 //! measurements also be run with Fridsma's own particulars (LCG, gyradius, VCG, length and beam
-//! as the other sources give them), so models A and B are run a second time that way
-//! ([`fridsma_particulars`]) and both are reported, each labelled.
+//! as the other sources give them), so models A and B are run a second time that way, with
+//! Fridsma's bow as his models had it ([`fridsma_particulars`]), and both are reported, each
+//! labelled.
 
 pub mod calm;
 pub mod errors;
@@ -88,7 +89,9 @@ impl Particulars {
     pub fn describe(self) -> &'static str {
         match self {
             Particulars::SeedTable1 => "seed Table 1 (presets)",
-            Particulars::Fridsma => "Fridsma's own (source S1 of the particulars file)",
+            Particulars::Fridsma => {
+                "Fridsma's own (source S1 of the particulars file), with his bow one beam long"
+            }
         }
     }
 }
@@ -167,7 +170,8 @@ pub enum ValidateError {
 
 /// Model A or B with Fridsma's own particulars as source S1 transcribes them: the presets
 /// `fridsma-a-r1275` / `fridsma-b-r1275` (their numbers and sources are in `io::presets`),
-/// named as the presets in the report. `None` for other letters.
+/// named as the presets in the report, with Fridsma's bow as those presets carry it
+/// (`[hull] bow = "fridsma"`). `None` for other letters.
 pub fn fridsma_particulars(model: &str) -> Option<CaseFile> {
     let preset = match model {
         "A" => "fridsma-a-r1275",
