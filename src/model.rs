@@ -87,6 +87,41 @@ pub enum Immersion {
     Cos,
 }
 
+/// How wide the wetted lamina of an entering section is (MODEL.md, "Wetted width of an entering
+/// section: von Kármán or Wagner").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WettedWidth {
+    /// von Kármán (1929): the lamina spans where the section meets the undisturbed surface,
+    /// `c = h cotβ`. The seed's rule. Default.
+    VonKarman,
+    /// Wagner (1932): the water piles up against the entering wedge, `c = (π/2) h cotβ` at
+    /// constant speed; the flow reaches the chine at `h = (2/π) h_c`.
+    Wagner,
+}
+
+impl WettedWidth {
+    /// The factor k in `c = k h cotβ`: 1 (von Kármán) or π/2 (Wagner).
+    pub fn factor(self) -> f64 {
+        match self {
+            WettedWidth::VonKarman => 1.0,
+            WettedWidth::Wagner => std::f64::consts::FRAC_PI_2,
+        }
+    }
+}
+
+/// Along which direction the reduced buoyancy F_b acts (MODEL.md, "Direction of the buoyancy
+/// force").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BuoyancyDirection {
+    /// Vertical, as the seed (its eq. 1, after Zarnick): no part in the towed resistance. Default.
+    Vertical,
+    /// Normal to the keel, as hydrostatic pressure on the bottom: `−F_b cosθ` in the heave
+    /// equation and `F_b sinθ` in R_T; the moment is unchanged.
+    Normal,
+}
+
 /// All model options, each with MODEL.md's default.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -118,6 +153,14 @@ pub struct ModelOptions {
     /// The momentum (hydrodynamic) force f_h and its added mass (on). Off only for hydrostatic
     /// checks such as floating at rest.
     pub hydrodynamic: bool,
+    /// Wetted width of an entering section: `"von-karman"` (default, the seed) or `"wagner"`.
+    pub wetted_width: WettedWidth,
+    /// The factor k in `c = k h cotβ` when given (0.5 ≤ k ≤ 3; studies only); otherwise the
+    /// rule's own (1 or π/2). The chine wets at `h = h_c / k`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wetting_factor: Option<f64>,
+    /// Direction of the buoyancy force: `"vertical"` (default, the seed) or `"normal"`.
+    pub buoyancy_direction: BuoyancyDirection,
 }
 
 impl Default for ModelOptions {
@@ -135,11 +178,24 @@ impl Default for ModelOptions {
             roughness_allowance: 0.0,
             orbital_depth_decay: false,
             hydrodynamic: true,
+            wetted_width: WettedWidth::VonKarman,
+            wetting_factor: None,
+            buoyancy_direction: BuoyancyDirection::Vertical,
         }
     }
 }
 
 impl ModelOptions {
+    /// Allowed range of an explicit `wetting_factor`.
+    pub const WETTING_FACTOR_RANGE: (f64, f64) = (0.5, 3.0);
+
+    /// The wetting factor k in `c = k h cotβ` (MODEL.md): `wetting_factor` if given, else the
+    /// rule's own (1 for von Kármán, π/2 for Wagner).
+    #[inline]
+    pub fn wetting_factor(&self) -> f64 {
+        self.wetting_factor.unwrap_or(self.wetted_width.factor())
+    }
+
     /// The hull floating at rest: buoyancy alone with a_bf = 1 (no momentum force, no cross-flow
     /// drag, no transom correction, no friction).
     pub fn hydrostatic() -> Self {

@@ -609,6 +609,12 @@ const FIELDS: &[Field] = &[
         own_range: nonneg,
         related: &[],
     },
+    Field {
+        name: "model.wetting_factor",
+        set: |f, v| f.model.wetting_factor = Some(v),
+        own_range: |v| v.is_finite() && (0.5..=3.0).contains(&v),
+        related: &[],
+    },
 ];
 
 /// Preset B in regular waves, λ/L = 3, H/B = 0.111.

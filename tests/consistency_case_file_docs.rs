@@ -23,6 +23,7 @@ fn every_case_file_key_has_a_line_in_the_key_table() {
     w.height_m = Some(0.0255);
     w.length_m = Some(3.45);
     f.wave = Some(w);
+    f.model.wetting_factor = Some(1.5);
     let n = &mut f.numerics;
     n.integrator = Scheme::Rk4;
     n.duration_s = Some(12.0);

@@ -191,7 +191,7 @@ pub fn run(args: &SectionsArgs) -> Result<()> {
         state: y,
         quadrature: own_choice,
         integrals: e.integrals,
-        total_force_n: y[1].cos() * (e.f_h_n + e.integrals.f_cfd_n) + e.integrals.f_b_n,
+        total_force_n: y[1].cos() * (e.f_h_n + e.integrals.f_cfd_n) + e.f_b_vertical_n,
         f_h_n: e.f_h_n,
         m_h_n_m: e.m_h_n_m,
         trajectory: traj_kind,
@@ -277,7 +277,7 @@ fn peak_force_instant(
     traj.iter()
         .map(|&(t, y)| {
             let e = model.evaluate(t, &y);
-            let f = y[1].cos() * (e.f_h_n + e.integrals.f_cfd_n) + e.integrals.f_b_n;
+            let f = y[1].cos() * (e.f_h_n + e.integrals.f_cfd_n) + e.f_b_vertical_n;
             (f, t, y)
         })
         .filter(|(f, _, _)| f.is_finite())

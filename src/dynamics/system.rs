@@ -13,7 +13,7 @@ use super::friction::friction_drag_n;
 use super::mass_matrix::MassMatrix;
 use crate::hull::{HullLines, PrismaticHull};
 use crate::integrate::OdeSystem;
-use crate::model::ModelOptions;
+use crate::model::{BuoyancyDirection, ModelOptions};
 use crate::strip::{
     ForceIntegrals, GaussPieces, Quadrature, QuadratureChoice, Snapshot, TransomCorrection,
     integrate, integrate_for_motion,
@@ -44,8 +44,12 @@ pub struct Evaluation {
     pub m_h_n_m: f64,
     /// Friction drag D (N, aft along the keel).
     pub friction_n: f64,
-    /// Tow force `R_T = (F_h + F_cfd) sinθ + D cosθ` (N).
+    /// Tow force `R_T = (F_h + F_cfd) sinθ + D cosθ` (N), `+ F_b sinθ` with the buoyancy
+    /// normal to the keel.
     pub resistance_n: f64,
+    /// The vertical part of the buoyancy (N, up): F_b, or `F_b cosθ` with
+    /// `buoyancy_direction = "normal"`.
+    pub f_b_vertical_n: f64,
     /// Right-hand sides of the 2×2 system, R_z (N) and R_θ (N m).
     pub r_z_n: f64,
     pub r_theta_n_m: f64,
@@ -215,8 +219,14 @@ impl PlaningModel {
         } else {
             0.0
         };
-        let r_z =
-            self.weight_n() - ct * (ig.f_h_no_accel_n + ig.f_cfd_n) - ig.f_b_n + friction_n * st;
+        // The buoyancy's vertical part and its part in the tow force (MODEL.md, "Direction of
+        // the buoyancy force"): all of F_b vertical (the seed), or F_b along the keel normal.
+        let (f_b_vertical_n, f_b_resistance_n) = match self.options.buoyancy_direction {
+            BuoyancyDirection::Vertical => (ig.f_b_n, 0.0),
+            BuoyancyDirection::Normal => (ig.f_b_n * ct, ig.f_b_n * st),
+        };
+        let r_z = self.weight_n() - ct * (ig.f_h_no_accel_n + ig.f_cfd_n) - f_b_vertical_n
+            + friction_n * st;
         let r_theta = ig.m_h_no_accel_n_m + ig.m_cfd_n_m + ig.m_b_n_m
             - friction_n * self.lines.friction_lever_m(&self.hull);
         let mm = MassMatrix::new(
@@ -238,7 +248,8 @@ impl PlaningModel {
             f_h_n: f_h,
             m_h_n_m: m_h,
             friction_n,
-            resistance_n: (f_h + ig.f_cfd_n) * st + friction_n * ct,
+            resistance_n: (f_h + ig.f_cfd_n) * st + friction_n * ct + f_b_resistance_n,
+            f_b_vertical_n,
             r_z_n: r_z,
             r_theta_n_m: r_theta,
             mass_matrix: mm,

@@ -113,12 +113,50 @@ impl SectionShape {
         }
     }
 
-    /// Wetted half-beam b (m) at immersion h (MODEL.md, no wave rise-up).
+    /// Wetted half-beam b (m) at immersion h (MODEL.md, no wave rise-up): von Kármán's rule,
+    /// [`Self::wetted_width_m`] with k = 1.
     pub fn half_beam_wetted_m(&self, h_m: f64) -> f64 {
-        match self.zone(h_m) {
-            Zone::DryKeel => 0.0,
-            Zone::DryChine => h_m * self.cot_deadrise,
-            Zone::WetChine => self.half_beam_m,
+        self.wetted_width_m(h_m, 1.0)
+    }
+
+    /// The immersion at which the flow reaches the chine under wetting factor k (MODEL.md,
+    /// "Wetted width"): `h_c / k` (h_c for von Kármán, `(2/π) h_c` for Wagner).
+    #[inline]
+    pub fn chine_wetting_immersion_m(&self, wetting_factor: f64) -> f64 {
+        self.chine_height_m / wetting_factor
+    }
+
+    /// True while the wetted lamina still grows at a fixed station: keel wet and
+    /// `h < h_c / k`.
+    #[inline]
+    pub fn lamina_growing(&self, h_m: f64, wetting_factor: f64) -> bool {
+        h_m > 0.0 && h_m < self.chine_wetting_immersion_m(wetting_factor)
+    }
+
+    /// Wetted half-width c (m) at immersion h under wetting factor k (MODEL.md, "Wetted width"):
+    /// 0 with the keel dry, `c = k h cotβ` until `h = h_c / k`, then the chine half-beam.
+    /// k = 1 is von Kármán's `b = h cotβ` (the seed), k = π/2 Wagner's.
+    #[inline]
+    pub fn wetted_width_m(&self, h_m: f64, wetting_factor: f64) -> f64 {
+        if h_m <= 0.0 {
+            0.0
+        } else if self.lamina_growing(h_m, wetting_factor) {
+            wetting_factor * h_m * self.cot_deadrise
+        } else {
+            self.half_beam_m
+        }
+    }
+
+    /// `∂c/∂x'` under wetting factor k: `k (cotβ ∂h/∂x' + h ∂(cotβ)/∂x')` while the lamina
+    /// grows, `dy_c/dx'` once the flow has reached the chine, 0 where the keel is dry.
+    #[inline]
+    pub fn wetted_width_slope(&self, h_m: f64, dh_dx: f64, wetting_factor: f64) -> f64 {
+        if h_m <= 0.0 {
+            0.0
+        } else if self.lamina_growing(h_m, wetting_factor) {
+            wetting_factor * (dh_dx * self.cot_deadrise + h_m * self.cot_deadrise_slope_1_m)
+        } else {
+            self.half_beam_slope
         }
     }
 
@@ -137,11 +175,7 @@ impl SectionShape {
     /// `∂b/∂x'` at immersion h with immersion slope `dh_dx` (MODEL.md): `cotβ ∂h/∂x' +
     /// h ∂(cotβ)/∂x'` while the chine is dry, `dy_c/dx'` once it is wet, 0 where the keel is dry.
     pub fn half_beam_wetted_slope(&self, h_m: f64, dh_dx: f64) -> f64 {
-        match self.zone(h_m) {
-            Zone::DryKeel => 0.0,
-            Zone::DryChine => dh_dx * self.cot_deadrise + h_m * self.cot_deadrise_slope_1_m,
-            Zone::WetChine => self.half_beam_slope,
-        }
+        self.wetted_width_slope(h_m, dh_dx, 1.0)
     }
 
     /// True for a prism's section (no keel height, no slopes): the seed's formulas apply as

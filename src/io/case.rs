@@ -797,6 +797,16 @@ impl CaseFile {
         )?;
         non_negative("model.buoyancy_factor", m.buoyancy_factor)?;
         non_negative("model.roughness_allowance", m.roughness_allowance)?;
+        if let Some(k) = m.wetting_factor {
+            let (lo, hi) = ModelOptions::WETTING_FACTOR_RANGE;
+            if !(k.is_finite() && (lo..=hi).contains(&k)) {
+                return Err(CaseError::invalid(
+                    "model.wetting_factor",
+                    k,
+                    format!("{lo} to {hi} (1 is von Kármán, π/2 ≈ 1.571 Wagner)"),
+                ));
+            }
+        }
         Ok(())
     }
 }

@@ -158,8 +158,10 @@ pub fn integrate_by_node(
     if lines.is_prism() {
         let shape = hull.section_at(0.0);
         let cos_deadrise = hull.deadrise_rad.cos();
-        quad.for_each_node(
-            |x| inst.immersion_at(x),
+        // Pieces break where the flow reaches the chine, h = h_c / k (h_c for von Kármán).
+        let hc_w = shape.chine_wetting_immersion_m(inst.options.wetting_factor());
+        quad.for_each_node_levels(
+            |x| (inst.immersion_at(x), hc_w),
             |x, w, c_tr| {
                 let s = section_forces(inst, &shape, x);
                 acc.add(
@@ -190,13 +192,14 @@ pub fn integrate_by_node(
     acc
 }
 
-/// The immersion h and the local chine height h_c at station x' of a hull with lines.
+/// The immersion h and the local chine-wetting immersion `h_c / k` (MODEL.md, "Wetted width";
+/// h_c for von Kármán) at station x' of a hull with lines.
 #[inline]
 fn levels(inst: &Snapshot, hull: &PrismaticHull, lines: &HullLines, x_m: f64) -> (f64, f64) {
     let shape = lines.section(hull, x_m);
     (
         inst.immersion_of(x_m, shape.keel_height_m),
-        shape.chine_height_m,
+        shape.chine_wetting_immersion_m(inst.options.wetting_factor()),
     )
 }
 

@@ -154,10 +154,15 @@ struct Consts {
     /// U0 cosθ and U0 sinθ.
     uct: f64,
     ust: f64,
-    /// Section: h_c, cotβ, 2 cotβ, cosβ, B/2, B, and `A = ar0 + B h` with the chine wet.
+    /// Section: h_c, cotβ, cosβ, B/2, B, and `A = ar0 + B h` with the chine wet.
     hc: f64,
     cot: f64,
-    cot2: f64,
+    /// Wetted width (MODEL.md, "Wetted width"): the factor k of `c = k h cotβ`, the chine-wetting
+    /// immersion `h_c / k`, `k cotβ` and `2 k cotβ` (k = 1 for von Kármán: h_c, cotβ, 2 cotβ).
+    kw: f64,
+    hcw: f64,
+    cotw: f64,
+    cot2w: f64,
     cos_deadrise: f64,
     half_beam: f64,
     beam: f64,
@@ -235,6 +240,7 @@ impl Consts {
             (true, AddedMassCoefficient::Constant(c)) => (c.sqrt(), 0.0),
         };
         let beam = 2.0 * half_beam;
+        let kw = o.wetting_factor();
         Self {
             st,
             ct,
@@ -253,7 +259,10 @@ impl Consts {
             ust: inst.speed_m_s * st,
             hc,
             cot: shape.cot_deadrise,
-            cot2: 2.0 * shape.cot_deadrise,
+            kw,
+            hcw: shape.chine_wetting_immersion_m(kw),
+            cotw: kw * shape.cot_deadrise,
+            cot2w: 2.0 * (kw * shape.cot_deadrise),
             cos_deadrise,
             half_beam,
             beam,
@@ -596,6 +605,8 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
         let wet = valid[l] & (h > 0.0);
         let hc = if WARPED { g.hc[l] } else { k.hc };
         let chine_dry = h < hc;
+        // The lamina grows until the flow reaches the chine at h_c / k (h_c for von Kármán).
+        let lamina_short = if WARPED { h < hc / k.kw } else { h < k.hcw };
         // Wave kinematics at x_k (zero in calm water).
         let (sn, cs) = (ph_s[l], ph_c[l]);
         let (zeta_x, zeta_t, ww0, ww_x, ww_t) = if REGULAR {
@@ -630,15 +641,18 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
             h_dot = d_dot * k.h_per_d + d * k.h_rate_per_d;
             let dh_dx = ((-k.st - zs * k.ct) + zeta_x * (k.ct - zs * k.st)) * k.ihx;
             let (yc, cot) = (g.yc[l], g.cot[l]);
-            b = if chine_dry { h * cot } else { yc };
+            b = if lamina_short { k.kw * h * cot } else { yc };
             area = if chine_dry {
                 h * h * cot
             } else {
                 hc * yc + 2.0 * yc * (h - hc)
             };
-            // 2ḃ and 2∂b/∂x' (planform and profile terms, MODEL.md).
-            let (b_dot2, b_slope2) = if chine_dry {
-                (2.0 * h_dot * cot, 2.0 * (dh_dx * cot + h * g.dcot[l]))
+            // 2ċ and 2∂c/∂x' (planform and profile terms, MODEL.md).
+            let (b_dot2, b_slope2) = if lamina_short {
+                (
+                    2.0 * (k.kw * h_dot * cot),
+                    2.0 * (k.kw * (dh_dx * cot + h * g.dcot[l])),
+                )
             } else {
                 (0.0, 2.0 * g.ys[l])
             };
@@ -654,15 +668,20 @@ fn chunk_sums<const REGULAR: bool, const DECAY: bool, const ALL: bool, const WAR
             let d_dot = k.dd0 - x * k.tdc + zeta_t + zeta_x * x_dot;
             h_dot = d_dot * k.h_per_d + d * k.h_rate_per_d;
             let dh_dx = k.dh_dx_keel + zeta_x * k.dh_dx_per_zeta_x;
-            // Wetted half-beam b and area A (the three zones), ḃ and ∂b/∂x' (chine dry only).
-            b = if chine_dry { h * k.cot } else { k.half_beam };
+            // Wetted half-width c and area A (geometric zones), ċ and ∂c/∂x' (lamina short of
+            // the chine only).
+            b = if lamina_short {
+                h * k.cotw
+            } else {
+                k.half_beam
+            };
             area = if chine_dry {
                 h * h * k.cot
             } else {
                 k.ar0 + k.beam * h
             };
-            let (b_dot2, b_slope2) = if chine_dry {
-                (h_dot * k.cot2, dh_dx * k.cot2)
+            let (b_dot2, b_slope2) = if lamina_short {
+                (h_dot * k.cot2w, dh_dx * k.cot2w)
             } else {
                 (0.0, 0.0)
             };

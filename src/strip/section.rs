@@ -156,7 +156,12 @@ pub fn section_forces(inst: &Snapshot, shape: &SectionShape, x_m: f64) -> Sectio
         };
     }
     let rho = inst.density_kg_m3;
-    let b = shape.half_beam_wetted_m(h);
+    // Wetted half-width c = k h cotβ until the flow reaches the chine at h = h_c / k (MODEL.md,
+    // "Wetted width": k = 1 von Kármán, the seed; π/2 Wagner); it is the b of every term below
+    // but the submerged area A, which stays the geometric one.
+    let kw = o.wetting_factor();
+    let b = shape.wetted_width_m(h, kw);
+    let growing = shape.lamina_growing(h, kw);
     let area = shape.area_m2(h);
 
     // Orbital velocity w_w (down), its rate felt by the section and its slope along the keel;
@@ -183,26 +188,27 @@ pub fn section_forces(inst: &Snapshot, shape: &SectionShape, x_m: f64) -> Sectio
         Immersion::Cos => (d_dot * ct - d * st * td, dd_dx * ct),
     };
 
-    // Added mass m_a = C_m (π/2) ρ b², ṁ_a = C_m π ρ b ḃ, ∂m_a/∂x' = C_m π ρ b ∂b/∂x'
-    // (+ ∂C_m/∂x' (π/2) ρ b² where the deadrise warps); at a fixed station b grows only while
-    // the chine is dry, and ∂b/∂x' has the planform and profile terms of MODEL.md's offsets.
+    // Added mass m_a = C_m (π/2) ρ c², ṁ_a = C_m π ρ c ċ, ∂m_a/∂x' = C_m π ρ c ∂c/∂x'
+    // (+ ∂C_m/∂x' (π/2) ρ c² where the deadrise warps); at a fixed station c grows only while
+    // the lamina is short of the chine (`ċ = k ḣ cotβ`), and ∂c/∂x' has the planform and
+    // profile terms of MODEL.md's offsets.
     let (m_a, m_a_dot, m_a_slope) = if o.hydrodynamic {
         let cm = o.added_mass_coefficient.value(shape.deadrise_rad);
-        let b_dot = if zone == Zone::DryChine {
-            h_dot * shape.cot_deadrise
+        let b_dot = if growing {
+            kw * h_dot * shape.cot_deadrise
         } else {
             0.0
         };
         let (b_slope, cm_slope) = if shape.is_prismatic() {
-            let b_slope = if zone == Zone::DryChine {
-                dh_dx * shape.cot_deadrise
+            let b_slope = if growing {
+                kw * dh_dx * shape.cot_deadrise
             } else {
                 0.0
             };
             (b_slope, 0.0)
         } else {
             (
-                shape.half_beam_wetted_slope(h, dh_dx),
+                shape.wetted_width_slope(h, dh_dx, kw),
                 o.added_mass_coefficient
                     .slope(shape.deadrise_rad, shape.deadrise_slope_rad_m),
             )

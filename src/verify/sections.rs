@@ -258,7 +258,7 @@ fn forces_along(model: &PlaningModel, traj: &[(f64, State)], q: f64) -> (Vec<[f6
             let e = model.evaluate(*t, y);
             most = most.max(super::grid::stations_at(model, *t, y));
             let ct = y[PITCH].cos();
-            let total = ct * (e.f_h_n + e.integrals.f_cfd_n) + e.integrals.f_b_n;
+            let total = ct * (e.f_h_n + e.integrals.f_cfd_n) + e.f_b_vertical_n;
             [total / q, e.integrals.c_e / q, e.integrals.c_f / q]
         })
         .collect();

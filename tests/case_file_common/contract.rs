@@ -57,6 +57,7 @@ pub const KNOWN_FIELDS: &[&str] = &[
     "model.crossflow_drag_coefficient",
     "model.buoyancy_factor",
     "model.roughness_allowance",
+    "model.wetting_factor",
 ];
 
 /// How one input ended.

@@ -1,0 +1,197 @@
+//! The 2-D drop test of every wetting rule (MODEL.md, "Wetted width of an entering section: von
+//! Kármán or Wagner"): a wedge section entering calm water at constant speed V, at zero trim and
+//! zero forward speed, so that U = 0 and the momentum force per unit length is `f = ṁ_a V`
+//! alone. Against the closed forms:
+//!
+//! - von Kármán (1929), flat-plate C_m = 1: `f = π ρ V³ t cot²β` (c = V t cotβ);
+//! - Wagner (1932), C_m = 1: `f = (π³/4) ρ V³ t cot²β` (c = (π/2) V t cotβ), the classical
+//!   wedge-entry force (e.g. Faltinsen 2005, "Hydrodynamics of High-Speed Marine Vehicles",
+//!   ch. 8), written here from its own constant, not from the code's ṁ_a;
+//! - any wetting factor k and Payne's C_m: `f = C_m π ρ c ċ V`, `c = k V t cotβ`, `ċ = k V cotβ`;
+//! - once the flow reaches the chine (h = h_c / k; `(2/π) h_c` for Wagner) c stops growing and
+//!   the force vanishes;
+//! - momentum: `∫₀ᵀ f dt = m_a(T) V` (f is linear in t, so the trapezoid rule is exact).
+
+use planing::hull::PrismaticHull;
+use planing::model::{AddedMassCoefficient, ModelOptions, WettedWidth};
+use planing::strip::{SectionForces, Snapshot, section_forces};
+use planing::waves::Wave;
+use std::f64::consts::PI;
+
+/// Closed forms and the code evaluate the same few products in different orders: round-off.
+const ROUND_OFF_REL: f64 = 1e-12;
+
+const RHO: f64 = 1000.0;
+const DROP_M_S: f64 = 2.0;
+/// Height of G above the keel; at zero trim the keel depth is d = z_G + VCG.
+const VCG_M: f64 = 0.06;
+
+fn hull() -> PrismaticHull {
+    PrismaticHull {
+        length_m: 1.15,
+        beam_m: 0.23,
+        deadrise_rad: 20f64.to_radians(),
+        lcg_from_transom_m: 0.44,
+        vcg_m: VCG_M,
+        mass_kg: 7.39,
+        gyradius_m: 0.29235,
+    }
+}
+
+/// The section of station x' = 0.3 at time t after its keel touched the calm surface, falling
+/// at `DROP_M_S` with no trim, no pitch rate and no forward speed.
+fn entering(options: &ModelOptions, t_s: f64) -> SectionForces {
+    let calm = Wave::Calm;
+    let inst = Snapshot {
+        t_s,
+        x_g_m: 0.0,
+        z_g_m: DROP_M_S * t_s - VCG_M,
+        sin_theta: 0.0,
+        cos_theta: 1.0,
+        z_g_dot_m_s: DROP_M_S,
+        theta_dot_rad_s: 0.0,
+        speed_m_s: 0.0,
+        vcg_m: VCG_M,
+        density_kg_m3: RHO,
+        gravity_m_s2: 9.81,
+        wave: &calm,
+        ramp: (1.0, 0.0),
+        options,
+    };
+    section_forces(&inst, &hull().section_at(0.3), 0.3)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)
+}
+
+fn rules() -> Vec<(&'static str, ModelOptions, f64)> {
+    let d = ModelOptions::default();
+    vec![
+        ("von Kármán", d, 1.0),
+        (
+            "Wagner",
+            ModelOptions {
+                wetted_width: WettedWidth::Wagner,
+                ..d
+            },
+            PI / 2.0,
+        ),
+        (
+            "wetting_factor 1.3",
+            ModelOptions {
+                wetting_factor: Some(1.3),
+                ..d
+            },
+            1.3,
+        ),
+    ]
+}
+
+#[test]
+fn flat_plate_wedge_entry_force_is_von_karmans_and_wagners_closed_form() {
+    let cot = 1.0 / hull().deadrise_rad.tan();
+    for (rule, constant) in [
+        (WettedWidth::VonKarman, PI),
+        (WettedWidth::Wagner, PI.powi(3) / 4.0),
+    ] {
+        let o = ModelOptions {
+            wetted_width: rule,
+            added_mass_coefficient: AddedMassCoefficient::Constant(1.0),
+            ..ModelOptions::default()
+        };
+        for t in [0.001, 0.005, 0.01] {
+            let s = entering(&o, t);
+            let closed = constant * RHO * DROP_M_S.powi(3) * t * cot * cot;
+            assert_eq!(s.u_m_s, 0.0, "no forward speed: no U terms");
+            assert!(
+                rel(s.f_h_no_accel_n_m, closed) < ROUND_OFF_REL,
+                "{rule:?} at t {t}: f {} vs closed form {closed}",
+                s.f_h_no_accel_n_m
+            );
+        }
+    }
+}
+
+#[test]
+fn entry_force_is_the_rate_of_added_mass_times_the_speed_for_every_wetting_rule() {
+    let hl = hull();
+    let (cot, hc) = (1.0 / hl.deadrise_rad.tan(), hl.chine_height_m());
+    let cm = AddedMassCoefficient::Payne.value(hl.deadrise_rad);
+    for (name, o, k) in rules() {
+        // Chine-wetting time: h = V t reaches h_c / k.
+        let t_wet = hc / k / DROP_M_S;
+        for frac in [0.1, 0.5, 0.9] {
+            let t = frac * t_wet;
+            let s = entering(&o, t);
+            let c = k * DROP_M_S * t * cot;
+            let c_dot = k * DROP_M_S * cot;
+            let closed = cm * PI * RHO * c * c_dot * DROP_M_S;
+            assert!(rel(s.half_beam_m, c).abs() < ROUND_OFF_REL, "{name}: c");
+            assert!(
+                rel(s.f_h_no_accel_n_m, closed) < ROUND_OFF_REL,
+                "{name} at {frac} of chine wetting: f {} vs C_m π ρ c ċ V {closed}",
+                s.f_h_no_accel_n_m
+            );
+            // The submerged area stays the geometric triangle h² cotβ whatever the rule.
+            let h = DROP_M_S * t;
+            assert!(rel(s.area_m2, h * h * cot) < ROUND_OFF_REL, "{name}: area");
+        }
+        // Just past h_c / k the lamina spans the chine and stops growing: no entry force.
+        let after = entering(&o, t_wet * (1.0 + 1e-6));
+        assert_eq!(
+            after.half_beam_m,
+            0.5 * hl.beam_m,
+            "{name}: c = B/2 after wetting"
+        );
+        assert_eq!(
+            after.f_h_no_accel_n_m, 0.0,
+            "{name}: force after chine wetting"
+        );
+        let before = entering(&o, t_wet * (1.0 - 1e-6));
+        assert!(
+            before.f_h_no_accel_n_m > 0.0,
+            "{name}: force before chine wetting"
+        );
+    }
+}
+
+#[test]
+fn entry_impulse_is_the_added_momentum_for_every_wetting_rule() {
+    // ∫₀ᵀ ṁ_a V dt = m_a(T) V: f is linear in t up to chine wetting, the trapezoid rule exact.
+    let hl = hull();
+    for (name, o, k) in rules() {
+        let t_end = 0.8 * hl.chine_height_m() / k / DROP_M_S;
+        let n = 8;
+        let dt = t_end / n as f64;
+        let impulse: f64 = (0..n)
+            .map(|i| {
+                let (a, b) = (i as f64 * dt, (i + 1) as f64 * dt);
+                0.5 * dt * (entering(&o, a).f_h_no_accel_n_m + entering(&o, b).f_h_no_accel_n_m)
+            })
+            .sum();
+        let momentum = entering(&o, t_end).added_mass_kg_m * DROP_M_S;
+        assert!(
+            rel(impulse, momentum) < 1e-10,
+            "{name}: impulse {impulse} vs m_a V {momentum}"
+        );
+    }
+}
+
+#[test]
+fn wagner_chine_wets_at_two_over_pi_of_the_chine_height() {
+    // MODEL.md: with Wagner's c = (π/2) h cotβ the flow reaches the chine at h = (2/π) h_c.
+    let s = hull().section_at(0.0);
+    let o = ModelOptions {
+        wetted_width: WettedWidth::Wagner,
+        ..ModelOptions::default()
+    };
+    let h_w = s.chine_wetting_immersion_m(o.wetting_factor());
+    assert!(rel(h_w, 2.0 / PI * s.chine_height_m) < ROUND_OFF_REL);
+    assert!(
+        rel(
+            s.wetted_width_m(h_w * (1.0 - 1e-9), o.wetting_factor()),
+            s.half_beam_m
+        ) < 1e-8
+    );
+}
