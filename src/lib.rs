@@ -47,7 +47,7 @@
 //! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`rao`] | regular-wave sweeps over λ/L and H/B |
 //! | [`verify`] | convergence over sections, time step and integrator; sectional distributions |
-//! | [`validate`] | the validation report against Fridsma, Zarnick and Savitsky |
+//! | [`validate`] | the validation report against Fridsma, Zarnick and Savitsky; the fidelity study over model option sets |
 //! | [`reference`](mod@reference) | embedded reference data with provenance |
 //! | [`io`] | case files, presets, output files, plots |
 

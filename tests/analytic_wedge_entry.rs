@@ -195,3 +195,69 @@ fn wagner_chine_wets_at_two_over_pi_of_the_chine_height() {
         ) < 1e-8
     );
 }
+
+#[test]
+fn free_drop_of_a_wedge_conserves_body_plus_added_momentum_for_every_wetting_rule() {
+    // A wedge section of mass M per unit length dropped at V0 onto calm water without gravity:
+    // its only force is f = d(m_a V)/dt, so (M + m_a) V = M V0 while the lamina is short of the
+    // chine (von Kármán 1929's impact argument). The readable path gives f without its
+    // acceleration part m_a z̈; moving that left, z̈ = −f_no_accel / (M + m_a). RK4 at 2000
+    // steps to chine wetting: truncation ~1e-12 of V0; the band allows 1e-8.
+    const RK4_REL: f64 = 1e-8;
+    let hl = hull();
+    let mass_kg_m = 20.0;
+    let v0 = DROP_M_S;
+    for (name, o, k) in rules() {
+        let calm = Wave::Calm;
+        let forces = |z_m: f64, v_m_s: f64| {
+            let inst = Snapshot {
+                t_s: 0.0,
+                x_g_m: 0.0,
+                z_g_m: z_m - VCG_M,
+                sin_theta: 0.0,
+                cos_theta: 1.0,
+                z_g_dot_m_s: v_m_s,
+                theta_dot_rad_s: 0.0,
+                speed_m_s: 0.0,
+                vcg_m: VCG_M,
+                density_kg_m3: RHO,
+                gravity_m_s2: 9.81,
+                wave: &calm,
+                ramp: (1.0, 0.0),
+                options: &o,
+            };
+            let s = section_forces(&inst, &hl.section_at(0.3), 0.3);
+            (s.f_h_no_accel_n_m, s.added_mass_kg_m)
+        };
+        let accel = |z: f64, v: f64| {
+            let (f, m_a) = forces(z, v);
+            -f / (mass_kg_m + m_a)
+        };
+        // March the keel depth z from first contact to 90 % of the chine-wetting immersion.
+        let h_end = 0.9 * hl.chine_height_m() / k;
+        let steps = 2000;
+        let dt = h_end / v0 / steps as f64;
+        let (mut z, mut v) = (0.0, v0);
+        while z < h_end {
+            let k1 = (v, accel(z, v));
+            let k2 = (
+                v + 0.5 * dt * k1.1,
+                accel(z + 0.5 * dt * k1.0, v + 0.5 * dt * k1.1),
+            );
+            let k3 = (
+                v + 0.5 * dt * k2.1,
+                accel(z + 0.5 * dt * k2.0, v + 0.5 * dt * k2.1),
+            );
+            let k4 = (v + dt * k3.1, accel(z + dt * k3.0, v + dt * k3.1));
+            z += dt / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            v += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+        }
+        let (_, m_a) = forces(z, v);
+        let expected = mass_kg_m * v0 / (mass_kg_m + m_a);
+        assert!(v < 0.9 * v0, "{name}: the impact must slow the wedge ({v})");
+        assert!(
+            rel(v, expected) < RK4_REL,
+            "{name}: V {v} vs M V0/(M + m_a) {expected}"
+        );
+    }
+}

@@ -4,6 +4,7 @@
 pub mod calm;
 pub mod case_args;
 pub mod converge;
+pub mod fidelity;
 pub mod hull;
 pub mod rao;
 pub mod run;
@@ -35,6 +36,10 @@ pub enum Command {
     /// The validation report: calm water and regular waves for models A, B, J, M against
     /// Fridsma (1969), Zarnick (1978) and Savitsky (1964); writes report.html.
     Validate(validate::ValidateArgs),
+    /// The fidelity study: the validation cases (A, B, both particulars) over a grid of model
+    /// option sets, ranked by a rule fixed before any run; writes errors.csv, ranking.csv,
+    /// ranking.md and ranking.svg/.png.
+    Fidelity(fidelity::FidelityArgs),
     /// Convergence over integrators × sections × time steps against the finest run (seed
     /// Figs 5, 6, 10–12, Table 2); writes converge.csv, table2.md, converge_summary.json, plots.
     Converge(converge::ConvergeArgs),

@@ -30,6 +30,8 @@ pub struct ErrorStat {
     pub max_at_lambda_over_l: f64,
     /// Mean of |error| / |reference|, percent.
     pub mean_rel_error_pct: f64,
+    /// Mean |reference| over the same points (the fidelity study's normaliser).
+    pub mean_abs_reference: f64,
 }
 
 /// A quantity: its name, its computed value in a row, its value in a data point.
@@ -84,6 +86,7 @@ fn stat(
                 .map(|(_, c, r)| (c - r).abs() / r.abs().max(f64::MIN_POSITIVE))
                 .sum::<f64>()
             / n,
+        mean_abs_reference: used.iter().map(|(_, _, r)| r.abs()).sum::<f64>() / n,
     })
 }
 

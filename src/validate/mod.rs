@@ -11,6 +11,7 @@
 
 pub mod calm;
 pub mod errors;
+pub mod fidelity;
 pub mod report;
 
 use crate::integrate::Scheme;
