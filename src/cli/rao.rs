@@ -54,6 +54,7 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         sections: args.sections,
         integrator: args.integrator.clone(),
         duration: args.duration,
+        stability: None,
     };
     let file = case_args.case_file()?;
     // The hull, water and speed before the grid (each point's wave is the grid's own).

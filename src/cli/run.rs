@@ -53,8 +53,15 @@ pub fn run(args: &RunArgs) -> Result<()> {
         );
     }
     create_dir(&out)?;
-    write_csv(&out.join("history.csv"), &result.history)?;
-    write_json(&out.join("summary.json"), &summary)?;
+    // The two files are written side by side: each is flushed to disk before its rename, and
+    // the two flushes overlap instead of queueing (most of the output's time).
+    let (history, json) = std::thread::scope(|s| {
+        let h = s.spawn(|| write_csv(&out.join("history.csv"), &result.history));
+        let j = write_json(&out.join("summary.json"), &summary);
+        (h.join().expect("the history writer does not panic"), j)
+    });
+    history?;
+    json?;
     history_figure(&result).write_svg_and_png(&out.join("run"))?;
     // The case's own warnings were printed before the run; the rest come from the run.
     for w in summary.warnings.iter().skip(check_case(&case).len()) {
@@ -103,7 +110,8 @@ fn print_summary(s: &RunSummary) {
             e.trim_deg
         );
     }
-    println!("{}", verdict_line(e));
+    println!("{}", stability_line(e));
+    print_linear(e);
     if let Some(r) = &s.response {
         println!(
             "waves: heave RAO {:.3}, pitch RAO {:.3}, CG accel {:.3} g, bow accel {:.3} g (mean upward peaks over {} cycles)",
@@ -178,6 +186,26 @@ fn print_summary(s: &RunSummary) {
 /// Settled trims closer than this to the steady attitude are the same number to print (deg).
 const SAME_TRIM_DEG: f64 = 5e-4;
 
+/// The verdict line: the eigenvalues' where no march ran or where they and the march disagree,
+/// else the march's ([`verdict_line`]).
+fn stability_line(e: &planing::run::EquilibriumReport) -> String {
+    use planing::equilibrium::Verdict;
+    match (e.stable, e.march_verdict) {
+        (true, None) => "stable: the calm run settles at this attitude (by its eigenvalues: every mode damped, so no calm march was needed)".to_owned(),
+        (true, Some(m)) if m != Verdict::Settles => format!(
+            "stable by the eigenvalues; the calm march does not settle ({m:?}, pitch double amplitude {:.3}°)",
+            e.pitch_double_amplitude_deg
+        ),
+        (false, Some(Verdict::Settles)) => format!(
+            "UNSTABLE by the eigenvalues ({}); the calm march from a 0.2° kick settles",
+            e.eigen_verdict
+                .map(|v| v.to_string())
+                .unwrap_or_default()
+        ),
+        _ => verdict_line(e),
+    }
+}
+
 /// One line on the calm march from the steady attitude: it settles there (no second trim, no
 /// period), settles elsewhere (said in one line), porpoises (with its period), has not settled
 /// within the march (too few cycles to judge: never called porpoising), or diverged.
@@ -209,6 +237,36 @@ fn verdict_line(e: &planing::run::EquilibriumReport) -> String {
 }
 
 /// "100 stations" for uniform strips, "Gauss–Legendre, 10 nodes per wetted piece" otherwise.
+/// The eigen verdict and the modes, when the eigenvalues were computed.
+fn print_linear(e: &planing::run::EquilibriumReport) {
+    let Some(l) = &e.linearisation else {
+        return;
+    };
+    let mut line = format!("eigenvalues: {}", l.verdict);
+    if let Some(f) = l.porpoising_frequency_hz {
+        line.push_str(&format!(" at {f:.3} Hz"));
+    }
+    if let (Some(m), Some(agree)) = (e.march_verdict, e.verdicts_agree) {
+        line.push_str(&format!(
+            "; march: {m:?}{}",
+            if agree { " (agree)" } else { " (DISAGREE)" }
+        ));
+    }
+    println!("{line}");
+    for m in l.modes() {
+        println!(
+            "  mode λ = {:.3} {:+.3}i 1/s: ω_n {:.3} rad/s, ζ {:.4}, f_d {:.3} Hz, heave {:.0} % / pitch {:.0} %",
+            m.eigenvalue.re,
+            m.eigenvalue.im,
+            m.natural_frequency_rad_s,
+            m.damping_ratio,
+            m.damped_frequency_hz,
+            100.0 * m.heave_participation,
+            100.0 * m.pitch_participation
+        );
+    }
+}
+
 fn quadrature_label(q: &QuadratureChoice) -> String {
     match q {
         QuadratureChoice::Uniform { sections } => format!("{sections} stations"),
