@@ -126,7 +126,7 @@ fn wagner_wetting_adds_the_pile_up_to_the_added_mass_not_to_the_buoyancy() {
     // is the geometric one and must not move.
     let g = Water::default().gravity_m_s2;
     let wave = Wave::Regular(RegularWave::new(0.0255, 1.2, g));
-    let vk = model(HullLines::Prism, wave, ModelOptions::default());
+    let vk = model(HullLines::Prism, wave.clone(), ModelOptions::default());
     let wg = model(
         HullLines::Prism,
         wave,
@@ -149,7 +149,7 @@ fn normal_buoyancy_is_the_vertical_one_projected_on_the_keel_normal() {
     const ROUND_OFF_REL: f64 = 1e-12;
     let g = Water::default().gravity_m_s2;
     let wave = Wave::Regular(RegularWave::new(0.0255, 1.2, g));
-    let vertical = model(HullLines::Prism, wave, ModelOptions::default());
+    let vertical = model(HullLines::Prism, wave.clone(), ModelOptions::default());
     let normal = model(
         HullLines::Prism,
         wave,
