@@ -19,6 +19,8 @@ fn main() -> ExitCode {
         Command::Validate(args) => cli::validate::run(args),
         Command::Converge(args) => cli::converge::run(args),
         Command::Sections(args) => cli::sections::run(args),
+        Command::Sweep(args) => cli::sweep::run(args),
+        Command::Merge(args) => cli::merge::run(args),
         Command::Presets { name } => presets_command(name.as_deref()),
     };
     match result {

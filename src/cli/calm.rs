@@ -3,6 +3,7 @@
 //! summary.json.
 
 use super::case_args::CaseArgs;
+use super::shard_args;
 use anyhow::Result;
 use clap::Args;
 use planing::calm::measured;
@@ -14,6 +15,7 @@ use planing::calm::{CalmRow, sweep};
 use planing::io::case::CaseError;
 use planing::io::output::{create_dir, write_csv, write_json};
 use planing::io::presets;
+use planing::sweep::shard::Shard;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -43,6 +45,10 @@ pub struct CalmArgs {
     /// finished there (same case and settings) are not run again.
     #[arg(long)]
     pub resume: bool,
+    /// Run only shard I of N of the speeds (speed k with k mod N = I) into DIR/shards/I-of-N;
+    /// it resumes from its own journal. `planing merge DIR` joins the shards.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
     /// Pitch double amplitude (deg) above which a calm run's cycles count as porpoising.
     #[arg(long, value_name = "DEG", default_value_t = 0.1)]
     pub porpoising_threshold_deg: f64,
@@ -73,6 +79,7 @@ fn invalid(field: &str, value: impl ToString, allowed: impl ToString) -> CaseErr
 
 pub fn run(args: &CalmArgs) -> Result<()> {
     let clock = Instant::now();
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let c = &args.case;
     if c.source.speed_m_s.is_some() || c.source.v_over_sqrt_l.is_some() {
         return Err(invalid(
@@ -149,6 +156,23 @@ pub fn run(args: &CalmArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-calm", case.name)));
     create_dir(&out)?;
+    if let Some(shard) = shard {
+        let part: Vec<f64> = (0..speeds.len())
+            .filter(|&k| shard.contains(k))
+            .map(|k| speeds[k])
+            .collect();
+        return shard_args::run_shard(
+            shard,
+            &out,
+            JOURNAL_NAME,
+            shard_args::own_args(),
+            speeds.len(),
+            |journal| {
+                sweep(&case, &part, &settings, particulars, Some(journal), true)?;
+                Ok(None)
+            },
+        );
+    }
     let journal = out.join(JOURNAL_NAME);
     let resumed = args.resume && journal.exists();
     let result = sweep(

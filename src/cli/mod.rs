@@ -4,10 +4,13 @@
 pub mod calm;
 pub mod case_args;
 pub mod converge;
+pub mod merge;
 pub mod rao;
 pub mod run;
 pub mod sections;
+pub mod shard_args;
 pub mod study_args;
+pub mod sweep;
 pub mod validate;
 
 use clap::{Parser, Subcommand};
@@ -40,6 +43,13 @@ pub enum Command {
     /// Sectional forces and added mass along the length at one instant (seed Figs 1, 9), the
     /// integrals C_A…C_R, and force convergence over sections (Figs 7–8).
     Sections(sections::SectionsArgs),
+    /// Design sweep: vary any case-file keys (lists, ranges or a CSV of cases), run the calm or
+    /// regular-wave study for every case; writes sweep.csv, sweep.json and a plot. Runs whole,
+    /// as one shard (--shard I/N), or as a Slurm job array (--slurm, --submit).
+    Sweep(Box<sweep::SweepArgs>),
+    /// Join the shards of a `sweep`, `calm` or `rao` run with --shard into the files the
+    /// unsharded run writes.
+    Merge(merge::MergeArgs),
     /// List the built-in presets, or print one as a case file.
     Presets {
         /// Print this preset as TOML.

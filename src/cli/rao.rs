@@ -1,16 +1,21 @@
 //! `planing rao`: a case over a grid of regular waves; rao.csv and the seed's Figs 16–19 plot.
 
 use super::case_args::{CaseArgs, CaseSource};
+use super::shard_args;
 use anyhow::Result;
 use clap::Args;
 use planing::io::output::{create_dir, write_csv};
 use planing::io::plot::Figure as _;
 use planing::rao::grid::parse_list;
 use planing::rao::plot::{Curve, rao_panel};
-use planing::rao::{RaoError, RaoStudy, RaoSweep, run_study};
+use planing::rao::{RaoError, RaoStudy, RaoSweep, point_count, run_study, run_study_where};
 use planing::reference::{H_OVER_B_MATCH, data_model_for, reference_data};
+use planing::sweep::shard::Shard;
 use std::path::PathBuf;
 use std::time::Instant;
+
+/// The journal's file name in the output directory.
+const JOURNAL_NAME: &str = "rao.journal.jsonl";
 
 #[derive(Args, Debug)]
 pub struct RaoArgs {
@@ -40,10 +45,15 @@ pub struct RaoArgs {
     /// Reuse the finished runs recorded in <out>/rao.journal.jsonl.
     #[arg(long)]
     pub resume: bool,
+    /// Run only shard I of N of the grid (point k with k mod N = I, H/B outer) into
+    /// DIR/shards/I-of-N; it resumes from its own journal. `planing merge DIR` joins the shards.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
 }
 
 pub fn run(args: &RaoArgs) -> Result<()> {
     let clock = Instant::now();
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let case_args = CaseArgs {
         source: args.source.clone(),
         h_over_b: None,
@@ -68,7 +78,24 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{}-rao", study.label)));
     create_dir(&out)?;
-    let sweep = match run_study(&study, Some(&out.join("rao.journal.jsonl")), args.resume) {
+    if let Some(shard) = shard {
+        let total = point_count(std::slice::from_ref(&study));
+        return shard_args::run_shard(
+            shard,
+            &out,
+            JOURNAL_NAME,
+            shard_args::own_args(),
+            total,
+            |journal| {
+                match run_study_where(&study, Some(journal), true, &|k| shard.contains(k)) {
+                    Err(RaoError::Case(e)) => return Err(e.into()),
+                    other => other?,
+                };
+                Ok(None)
+            },
+        );
+    }
+    let sweep = match run_study(&study, Some(&out.join(JOURNAL_NAME)), args.resume) {
         Err(RaoError::Case(e)) => return Err(e.into()),
         other => other?,
     };

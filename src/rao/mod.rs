@@ -77,7 +77,13 @@ pub struct RaoRow {
 }
 
 impl RaoRow {
-    fn from_response(lambda_over_l: f64, h_over_b: f64, r: &Response, wall_time_s: f64) -> Self {
+    /// The row of a finished run.
+    pub fn from_response(
+        lambda_over_l: f64,
+        h_over_b: f64,
+        r: &Response,
+        wall_time_s: f64,
+    ) -> Self {
         let stop = serde_json::to_value(r.steady.stop)
             .ok()
             .and_then(|v| v.as_str().map(str::to_owned))
@@ -111,7 +117,8 @@ impl RaoRow {
         }
     }
 
-    fn failed(case: &Case, lambda_over_l: f64, h_over_b: f64, error: String) -> Self {
+    /// The row of a run that failed with `error` (results NaN, `stop = "failed"`).
+    pub fn failed(case: &Case, lambda_over_l: f64, h_over_b: f64, error: String) -> Self {
         let nan = f64::NAN;
         Self {
             lambda_over_l,
@@ -236,11 +243,39 @@ pub fn run_studies(
     journal: Option<&Path>,
     resume: bool,
 ) -> Result<Vec<RaoSweep>, RaoError> {
-    let jobs = jobs(studies)?;
+    run_studies_where(studies, journal, resume, &|_| true)
+}
+
+/// How many grid points the studies have (every study's H/B × λ/L), in the order the points
+/// are numbered for [`run_studies_where`].
+pub fn point_count(studies: &[RaoStudy]) -> usize {
+    studies
+        .iter()
+        .map(|s| s.h_over_b.len().max(1) * s.lambda_over_l.len())
+        .sum()
+}
+
+/// [`run_studies`] for the grid points `keep` selects, by their index in the order of the rows
+/// (study, then H/B, then λ/L): one shard of the sweep ([`crate::sweep::shard`]). Every point is
+/// still resolved first, and each study's calm condition solved, so a shard fails on bad input
+/// exactly as the whole sweep does; the rows hold the kept points only.
+pub fn run_studies_where(
+    studies: &[RaoStudy],
+    journal: Option<&Path>,
+    resume: bool,
+    keep: &dyn Fn(usize) -> bool,
+) -> Result<Vec<RaoSweep>, RaoError> {
+    let all = jobs(studies)?;
     let first: Vec<&Job> = (0..studies.len())
-        .map(|i| jobs.iter().find(|j| j.study == i))
+        .map(|i| all.iter().find(|j| j.study == i))
         .collect::<Option<_>>()
         .ok_or_else(|| RaoError::Empty { label: "?".into() })?;
+    let jobs: Vec<&Job> = all
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| keep(*k))
+        .map(|(_, j)| j)
+        .collect();
     let calm: Vec<Result<CalmCondition, String>> = first
         .par_iter()
         .map(|j| calm_condition(&j.case).map_err(|e| e.to_string()))
@@ -300,6 +335,19 @@ pub fn run_study(
     resume: bool,
 ) -> Result<RaoSweep, RaoError> {
     let mut v = run_studies(std::slice::from_ref(study), journal, resume)?;
+    v.pop().ok_or_else(|| RaoError::Empty {
+        label: study.label.clone(),
+    })
+}
+
+/// One study's grid points that `keep` selects ([`run_studies_where`]).
+pub fn run_study_where(
+    study: &RaoStudy,
+    journal: Option<&Path>,
+    resume: bool,
+    keep: &dyn Fn(usize) -> bool,
+) -> Result<RaoSweep, RaoError> {
+    let mut v = run_studies_where(std::slice::from_ref(study), journal, resume, keep)?;
     v.pop().ok_or_else(|| RaoError::Empty {
         label: study.label.clone(),
     })

@@ -12,9 +12,22 @@
 //! job itself. Keys must be unique within a sweep ([`SweepError::DuplicateKey`]). A journaled
 //! sweep stops cleanly on the first SIGINT or SIGTERM ([`interrupt`],
 //! [`SweepError::Interrupted`]).
+//!
+//! | file | concept |
+//! |---|---|
+//! | `journal.rs` | the journal: JSON lines, bit-exact floats, partial last lines cut off |
+//! | `interrupt.rs` | the first SIGINT/SIGTERM stops a journaled sweep cleanly |
+//! | `vary.rs` | a design sweep's cases: dotted case-file keys and their values |
+//! | `design.rs` | a design sweep (calm or waves over those cases), sweep.csv/json and plot |
+//! | `shard.rs` | shards `I/N` of any journaled sweep, and merging them |
+//! | `slurm.rs` | a sharded sweep as a Slurm job array with a merge job |
 
+pub mod design;
 pub mod interrupt;
 pub mod journal;
+pub mod shard;
+pub mod slurm;
+pub mod vary;
 
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use journal::Journal;
@@ -24,6 +37,17 @@ use serde::de::DeserializeOwned;
 use std::collections::HashMap;
 use std::io::IsTerminal;
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Merge-only mode (process-wide): every journaled sweep must find all its runs in its journal
+/// and runs nothing ([`SweepError::Missing`] otherwise). `planing merge` sets it, so a merged
+/// sweep's files are made from the shards' results only.
+static MERGE_ONLY: AtomicBool = AtomicBool::new(false);
+
+/// Switch merge-only mode on or off for this process.
+pub fn set_merge_only(on: bool) {
+    MERGE_ONLY.store(on, Ordering::SeqCst);
+}
 
 /// The outcome of one run: its result, or the error that stopped it (as text, so that a sweep
 /// goes on and reports it).
@@ -49,6 +73,15 @@ pub enum SweepError {
         finished: usize,
         total: usize,
         journal: String,
+    },
+    #[error(
+        "{missing} of {total} runs are not in the journal {journal} (the first: {first}); merge runs nothing, so every shard must have finished with the same inputs"
+    )]
+    Missing {
+        missing: usize,
+        total: usize,
+        journal: String,
+        first: String,
     },
 }
 
@@ -122,6 +155,16 @@ where
     let todo: Vec<usize> = (0..jobs.len())
         .filter(|&i| !done.contains_key(&key(&jobs[i])))
         .collect();
+    if MERGE_ONLY.load(Ordering::SeqCst) && !todo.is_empty() {
+        return Err(SweepError::Missing {
+            missing: todo.len(),
+            total: jobs.len(),
+            journal: journal_path
+                .map(|p| p.display().to_string())
+                .unwrap_or_default(),
+            first: key(&jobs[todo[0]]),
+        });
+    }
     let bar = progress_bar(todo.len() as u64, what);
     let fresh: Vec<(usize, Option<Outcome<T>>)> = todo
         .par_iter()
