@@ -287,7 +287,7 @@ fn write_slurm(args: &SweepArgs, prepared: &Prepared, out: &Path) -> Result<()> 
     planing::io::output::write_text(&out.join(slurm::SWEEP_SBATCH), &slurm::sweep_sbatch(&jobs))?;
     planing::io::output::write_text(&out.join(slurm::MERGE_SBATCH), &slurm::merge_sbatch(&jobs))?;
     println!(
-        "wrote {}/{{{},{}}}: {total} cases in {shards} array tasks (at most {} cases, about {:.0} s each on {} CPUs; limit {}, {} MB)",
+        "wrote {}/{{{},{}}}: {total} cases in {shards} array tasks (at most {} cases, about {:.1} s of compute each on {} CPUs; limit {}, {} MB)",
         out.display(),
         slurm::SWEEP_SBATCH,
         slurm::MERGE_SBATCH,
