@@ -32,7 +32,7 @@
 //! | [`run`] | one case end to end: rest, running attitude, wave run, steady response |
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
-//! | [`sweep`] | parallel runs with progress, a resumable journal and clean interruption |
+//! | [`sweep`] | parallel runs with progress, a resumable journal and clean interruption; design sweeps over case-file keys, shards, Slurm job arrays |
 //! | [`diagnostics`] | warnings for numerics or regimes that cannot work; steadiness required |
 //! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`rao`] | regular-wave sweeps over λ/L and H/B |
