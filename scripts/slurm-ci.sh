@@ -19,8 +19,14 @@ fail() {
   exit 1
 }
 
-cargo build --release --locked --quiet
-BIN=$ROOT/target/release/planing
+# The binary: PLANING_BIN (.ci/run passes the one `cargo test --release` built), else built here.
+if [ -n "${PLANING_BIN:-}" ]; then
+  BIN=$(realpath "$PLANING_BIN")
+else
+  cargo build --release --locked --quiet
+  BIN=$ROOT/target/release/planing
+fi
+[ -x "$BIN" ] || fail "no planing binary at $BIN"
 
 exec 9>/run/lock/planing-slurm-ci.lock
 flock 9
@@ -30,6 +36,7 @@ cleanup() {
   rm -rf "$WORK"
 }
 trap cleanup EXIT
+locked=$(date +%s.%N)
 bash scripts/slurm-up.sh
 up=$(date +%s.%N)
 
@@ -104,4 +111,5 @@ cat "$WORK"/slow/slurm/merge_*.out
 same_files "$WORK/slow-whole" "$WORK/slow"
 
 end=$(date +%s.%N)
-say "passed: Slurm round trip $(awk "BEGIN{printf \"%.1f\", $end - $up}") s (start-up $(awk "BEGIN{printf \"%.1f\", $up - $start}") s)"
+secs() { awk "BEGIN{printf \"%.1f\", $1 - $2}"; }
+say "passed: Slurm round trip $(secs "$end" "$up") s after slurm-up.sh's $(secs "$up" "$locked") s (whole script $(secs "$end" "$start") s)"

@@ -518,3 +518,75 @@ fn the_sbatch_script_runs_every_shard_as_an_array_task_would() {
     run_ok(&CALM_SWEEP, &whole);
     assert_same_files(&whole, &out, &SWEEP_FILES);
 }
+
+#[test]
+fn a_failed_case_is_a_row_with_status_and_reason_and_the_sweep_goes_on() {
+    // With G 0.02 m from the transom of the 1.15 m hull no trim between −10° and 30° balances
+    // the pitch moment at rest: that case fails, the one at the preset's LCG does not.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep");
+    planing()
+        .args([
+            "sweep",
+            "--preset",
+            "fridsma-b",
+            "--vary",
+            "hull.lcg_from_transom_m=0.02,0.44",
+            "--vary",
+            "numerics.sections=30",
+            "--vary",
+            "numerics.dt_s=0.004",
+            "--out",
+        ])
+        .arg(&out)
+        .assert()
+        .success()
+        .stdout(contains(
+            "2 cases, 2 computed, 0 from the journal, 1 failed",
+        ))
+        .stderr(contains("case 0 (hull.lcg_from_transom_m = 0.02"));
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert!(
+        rows[1].starts_with("0,0.02,30,0.004,failed,\"hull at rest: no trim"),
+        "{csv}"
+    );
+    assert!(rows[2].starts_with("1,0.44,30,0.004,ok,,"), "{csv}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(json["failed"], 1);
+}
+
+#[test]
+fn a_cases_file_gives_the_rows_of_the_same_product() {
+    // The 8 cases of CALM_SWEEP written as CSV rows, first key outermost: the same table.
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = String::from(
+        "speed.v_over_sqrt_l,hull.lcg_from_transom_m,numerics.sections,numerics.dt_s\n",
+    );
+    for v in ["3.5", "4", "4.5", "5"] {
+        for lcg in ["0.40", "0.44"] {
+            text.push_str(&format!("{v},{lcg},30,0.004\n"));
+        }
+    }
+    let cases = dir.path().join("cases.csv");
+    std::fs::write(&cases, text).unwrap();
+    let from_file = dir.path().join("file");
+    run_ok(
+        &[
+            "sweep",
+            "--preset",
+            "fridsma-b",
+            "--cases",
+            cases.to_str().unwrap(),
+        ],
+        &from_file,
+    );
+    let from_vary = dir.path().join("vary");
+    run_ok(&CALM_SWEEP, &from_vary);
+    assert_same_files(
+        &from_vary,
+        &from_file,
+        &["sweep.csv", "sweep.svg", "sweep.png"],
+    );
+}
