@@ -469,7 +469,7 @@ fn calm_case(job: &Job, s: &Settings) -> Result<CalmRow, String> {
     let rest = rest_attitude(case).map_err(|e| format!("hull at rest: {e}"))?;
     Ok(calm_row(
         &case_at_speed(case, case.speed_m_s),
-        rest.attitude.depth_m,
+        &rest.attitude,
         &settings,
         &s.particulars,
     ))
