@@ -590,3 +590,100 @@ fn a_cases_file_gives_the_rows_of_the_same_product() {
         &["sweep.csv", "sweep.svg", "sweep.png"],
     );
 }
+
+/// `row` of sweep.csv without its leading `skip` columns (case_index, keys, status, reason).
+fn study_part(row: &str, skip: usize) -> String {
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_reader(row.as_bytes());
+    let rec = r.records().next().unwrap().unwrap();
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(rec.iter().skip(skip)).unwrap();
+    String::from_utf8(w.into_inner().unwrap())
+        .unwrap()
+        .trim_end()
+        .to_owned()
+}
+
+#[test]
+fn sweep_rows_equal_the_rows_of_calm_and_rao_for_the_same_cases() {
+    // The sweep runs the same studies as `calm` and `rao` (one calm condition shared by the
+    // wave cases that differ only in their wave, as rao does): the same numbers, bit for bit.
+    let dir = tempfile::tempdir().unwrap();
+    let coarse = ["--sections", "30", "--dt", "0.004"];
+    let rao = dir.path().join("rao");
+    run_ok(
+        &[
+            &[
+                "rao",
+                "--preset",
+                "fridsma-b",
+                "--lambda-over-l",
+                "2,3,4",
+                "--h-over-b",
+                "0.083,0.111",
+            ][..],
+            &coarse,
+        ]
+        .concat(),
+        &rao,
+    );
+    let waves = dir.path().join("waves");
+    run_ok(
+        &[
+            "sweep",
+            "--preset",
+            "fridsma-b",
+            "--what",
+            "waves",
+            "--vary",
+            "wave.height_over_beam=0.083,0.111",
+            "--vary",
+            "wave.length_over_hull=2,3,4",
+            "--vary",
+            "numerics.sections=30",
+            "--vary",
+            "numerics.dt_s=0.004",
+        ],
+        &waves,
+    );
+    let a = std::fs::read_to_string(rao.join("rao.csv")).unwrap();
+    let b = std::fs::read_to_string(waves.join("sweep.csv")).unwrap();
+    let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(*x, study_part(y, 7), "rao.csv against sweep.csv");
+    }
+
+    let calm = dir.path().join("calm");
+    run_ok(
+        &[
+            &["calm", "--preset", "fridsma-b", "--speeds", "4:6:1"][..],
+            &coarse,
+        ]
+        .concat(),
+        &calm,
+    );
+    let sweep = dir.path().join("sweep");
+    run_ok(
+        &[
+            "sweep",
+            "--preset",
+            "fridsma-b",
+            "--vary",
+            "speed.v_over_sqrt_l=4,5,6",
+            "--vary",
+            "numerics.sections=30",
+            "--vary",
+            "numerics.dt_s=0.004",
+        ],
+        &sweep,
+    );
+    let a = std::fs::read_to_string(calm.join("calm.csv")).unwrap();
+    let b = std::fs::read_to_string(sweep.join("sweep.csv")).unwrap();
+    let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(*x, study_part(y, 6), "calm.csv against sweep.csv");
+    }
+}

@@ -21,9 +21,10 @@ use crate::io::output::{OutputError, csv_string, write_json, write_text};
 use crate::io::plot::{Chart, Figure as _, Panel, PlotError};
 use crate::io::presets::regular_wave;
 use crate::rao::{DEFAULT_H_OVER_B, RaoRow};
-use crate::run::{calm_condition, rest_attitude, run_case_with};
+use crate::run::{CalmCondition, calm_condition, rest_attitude, run_case_with};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -414,6 +415,20 @@ pub fn run(
                 .collect()
         }
         Study::Waves => {
+            // The calm condition every wave run starts from, once per distinct calm case,
+            // computed when a case first needs it (not for cases taken from the journal).
+            let calm_keys: Vec<String> = jobs.iter().map(|j| calm_key(&j.case)).collect();
+            let mut distinct: Vec<&String> = calm_keys.iter().collect();
+            distinct.sort();
+            distinct.dedup();
+            let cells: Vec<OnceLock<Result<CalmCondition, String>>> =
+                distinct.iter().map(|_| OnceLock::new()).collect();
+            let slot: Vec<usize> = calm_keys
+                .iter()
+                .map(|k| distinct.binary_search(&k).unwrap_or(0))
+                .collect();
+            let position: std::collections::HashMap<usize, usize> =
+                jobs.iter().enumerate().map(|(i, j)| (j.index, i)).collect();
             let outcomes = super::run(
                 &jobs,
                 |j| j.key.clone(),
@@ -422,7 +437,14 @@ pub fn run(
                 "sweep (waves)",
                 |j| {
                     computed.fetch_add(1, Ordering::Relaxed);
-                    wave_case(j)
+                    let cell = &cells[slot[position[&j.index]]];
+                    let calm = cell
+                        .get_or_init(|| {
+                            calm_condition(&calm_case_of(&j.case))
+                                .map_err(|e| format!("calm condition: {e}"))
+                        })
+                        .clone()?;
+                    wave_case(j, calm)
                 },
             )?;
             jobs.iter()
@@ -475,10 +497,31 @@ fn calm_case(job: &Job, s: &Settings) -> Result<CalmRow, String> {
     ))
 }
 
-/// The wave study of one case: `planing rao`'s row for the case's wave.
-fn wave_case(job: &Job) -> Result<RaoRow, String> {
+/// A wave case's calm counterpart: the calm condition depends on hull, speed, water, model and
+/// numerics but not on the wave (its solver and march use calm water, `crate::equilibrium`), so
+/// the wave, its ramp and the run's duration and stop are cleared. Cases with the same
+/// counterpart share one calm condition, whichever shard they run in.
+fn calm_case_of(case: &Case) -> Case {
+    let mut c = case.clone();
+    c.wave = crate::waves::Wave::Calm;
+    let n = &mut c.numerics;
+    n.ramp_s = 0.0;
+    n.ramp_periods = 0.0;
+    n.duration_s = 0.0;
+    n.steady_cycles = 0;
+    n.steady_tolerance = 0.0;
+    n.output_every_steps = 0;
+    n.output_interval_s = 0.0;
+    c
+}
+
+fn calm_key(case: &Case) -> String {
+    serde_json::to_string(&calm_case_of(case)).unwrap_or_default()
+}
+
+/// The wave study of one case from its calm condition: `planing rao`'s row for its wave.
+fn wave_case(job: &Job, calm: CalmCondition) -> Result<RaoRow, String> {
     let case = &job.case;
-    let calm = calm_condition(case).map_err(|e| format!("calm condition: {e}"))?;
     let clock = Instant::now();
     let result = run_case_with(case, calm).map_err(|e| e.to_string())?;
     let response = result
