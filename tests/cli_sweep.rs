@@ -520,7 +520,7 @@ fn the_sbatch_script_runs_every_shard_as_an_array_task_would() {
 }
 
 #[test]
-fn a_failed_case_is_a_row_with_status_and_reason_and_the_sweep_goes_on() {
+fn a_failed_case_is_a_row_with_status_and_reason_the_sweep_goes_on_and_exits_3() {
     // With G 0.02 m from the transom of the 1.15 m hull no trim between −10° and 30° balances
     // the pitch moment at rest: that case fails, the one at the preset's LCG does not.
     let dir = tempfile::tempdir().unwrap();
@@ -540,7 +540,8 @@ fn a_failed_case_is_a_row_with_status_and_reason_and_the_sweep_goes_on() {
         ])
         .arg(&out)
         .assert()
-        .success()
+        .code(3)
+        .stderr(contains("1 of 2 sweep cases failed"))
         .stdout(contains(
             "2 cases, 2 computed, 0 from the journal, 1 failed",
         ))
@@ -591,18 +592,32 @@ fn a_cases_file_gives_the_rows_of_the_same_product() {
     );
 }
 
-/// `row` of sweep.csv without its leading `skip` columns (case_index, keys, status, reason).
-fn study_part(row: &str, skip: usize) -> String {
-    let mut r = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .from_reader(row.as_bytes());
-    let rec = r.records().next().unwrap().unwrap();
-    let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(rec.iter().skip(skip)).unwrap();
-    String::from_utf8(w.into_inner().unwrap())
-        .unwrap()
-        .trim_end()
-        .to_owned()
+/// A CSV file as its header and records.
+fn table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut r = csv::Reader::from_path(path).unwrap();
+    let header = r.headers().unwrap().iter().map(str::to_owned).collect();
+    let rows = r
+        .records()
+        .map(|rec| rec.unwrap().iter().map(str::to_owned).collect())
+        .collect();
+    (header, rows)
+}
+
+/// Every column of `study` (calm.csv, rao.csv) equals the column of that name in `sweep`
+/// (sweep.csv), row by row (`status` and rao's `reason` are the sweep's own columns).
+fn assert_study_columns_equal(study: &Path, sweep: &Path) {
+    let (sh, srows) = table(study);
+    let (wh, wrows) = table(sweep);
+    assert_eq!(srows.len(), wrows.len());
+    for (i, name) in sh.iter().enumerate() {
+        let j = wh
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("sweep.csv lacks the column {name}"));
+        for (a, b) in srows.iter().zip(&wrows) {
+            assert_eq!(a[i], b[j], "column {name}");
+        }
+    }
 }
 
 #[test]
@@ -647,13 +662,7 @@ fn sweep_rows_equal_the_rows_of_calm_and_rao_for_the_same_cases() {
         ],
         &waves,
     );
-    let a = std::fs::read_to_string(rao.join("rao.csv")).unwrap();
-    let b = std::fs::read_to_string(waves.join("sweep.csv")).unwrap();
-    let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
-    assert_eq!(a.len(), b.len());
-    for (x, y) in a.iter().zip(&b) {
-        assert_eq!(*x, study_part(y, 7), "rao.csv against sweep.csv");
-    }
+    assert_study_columns_equal(&rao.join("rao.csv"), &waves.join("sweep.csv"));
 
     let calm = dir.path().join("calm");
     run_ok(
@@ -679,11 +688,5 @@ fn sweep_rows_equal_the_rows_of_calm_and_rao_for_the_same_cases() {
         ],
         &sweep,
     );
-    let a = std::fs::read_to_string(calm.join("calm.csv")).unwrap();
-    let b = std::fs::read_to_string(sweep.join("sweep.csv")).unwrap();
-    let (a, b): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
-    assert_eq!(a.len(), b.len());
-    for (x, y) in a.iter().zip(&b) {
-        assert_eq!(*x, study_part(y, 6), "calm.csv against sweep.csv");
-    }
+    assert_study_columns_equal(&calm.join("calm.csv"), &sweep.join("sweep.csv"));
 }

@@ -11,6 +11,7 @@ use planing::io::presets;
 use planing::sweep::design::{self, JOURNAL_NAME, Prepared, Source, Study};
 use planing::sweep::shard::Shard;
 use planing::sweep::slurm::{self, Jobs};
+use planing::sweep::status::check_points;
 use planing::sweep::vary::{Design, parse_vary};
 use std::path::{Path, PathBuf};
 
@@ -186,6 +187,10 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         out.display(),
         files.join(", ")
     );
+    // Every case was written; failed ones make the exit code 3 (issue 12's rule for sweeps).
+    // A shard exits 0 with failed cases (they are in its journal and the merged table), so that
+    // a Slurm merge job waiting on `afterok` still runs.
+    check_points(done.table.failed(), total, "sweep cases", out.display())?;
     Ok(())
 }
 

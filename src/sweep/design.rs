@@ -3,14 +3,17 @@
 //! anything runs; the cases run in parallel through [`super::run`] (progress bar, resumable
 //! journal, clean interruption), all of them or one shard's ([`super::shard`]).
 //!
-//! The result is one table, sweep.csv: `case_index`, the swept keys, `status` (`ok` or
-//! `failed`) and `reason`, then every column of the study's own table (calm.csv's for `calm`,
+//! The result is one table, sweep.csv: `case_index`, the swept keys, `status` (`ok`, `failed`,
+//! or for waves `unsteady`: no steady state within the maximum duration, see
+//! [`crate::sweep::status`]) and `reason` (the study's reason or error text), then every other
+//! column of the study's own table (calm.csv's for `calm`,
 //! rao.csv's for `waves`). sweep.json holds the settings, and sweep.svg/.png plot chosen columns
 //! against one swept key, one line per combination of the other keys. All three are made from
 //! the table alone ([`write_results`]), so the files of a merged sharded sweep are those of the
 //! same sweep run in one go, byte for byte.
 
 use super::slurm::CaseCost;
+use super::status::PointStatus;
 use super::vary::{Design, Vary, display};
 use super::{Outcome, SweepError, content_key};
 use crate::calm::{CalmRow, calm_row, case_at_speed};
@@ -404,13 +407,13 @@ pub fn run(
                         Outcome::Done(r) => r,
                         Outcome::Failed(e) => {
                             let mut r = CalmRow::blank(&j.case, &s.particulars);
+                            r.status = PointStatus::Failed;
                             r.error = e;
                             r
                         }
                     };
-                    let failed = !row.error.is_empty();
                     let reason = row.error.clone();
-                    record(prepared, j, failed, reason, &row)
+                    record(prepared, j, row.status, reason, &row)
                 })
                 .collect()
         }
@@ -457,9 +460,8 @@ pub fn run(
                             RaoRow::failed(&j.case, l, h, e)
                         }
                     };
-                    let failed = row.stop == "failed";
-                    let reason = row.error.clone();
-                    record(prepared, j, failed, reason, &row)
+                    let reason = row.reason.clone();
+                    record(prepared, j, row.status, reason, &row)
                 })
                 .collect()
         }
@@ -540,7 +542,7 @@ fn wave_case(job: &Job, calm: CalmCondition) -> Result<RaoRow, String> {
 fn record<T: Serialize>(
     prepared: &Prepared,
     job: &Job,
-    failed: bool,
+    status: PointStatus,
     reason: String,
     row: &T,
 ) -> Vec<String> {
@@ -559,7 +561,7 @@ fn record<T: Serialize>(
     let mut out = vec![job.index.to_string()];
     let design_values = prepared.settings.keys.iter().map(|k| lookup(&job.file, k));
     out.extend(design_values);
-    out.push(if failed { "failed" } else { "ok" }.to_owned());
+    out.push(status.as_str().to_owned());
     out.push(reason);
     out.extend(
         kept_study_columns(&study_header)

@@ -27,6 +27,7 @@ pub mod interrupt;
 pub mod journal;
 pub mod shard;
 pub mod slurm;
+pub mod status;
 pub mod vary;
 
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
