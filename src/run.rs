@@ -5,6 +5,7 @@
 //! (`run::flight`); the flights of the whole run are reported with it.
 
 mod flight;
+pub mod plot;
 mod response;
 #[cfg(test)]
 mod tests;
@@ -200,7 +201,8 @@ pub fn calm_condition_from_rest(
         verdict: stab.verdict,
         pitch_double_amplitude_deg: stab.pitch_double_amplitude_rad.to_degrees(),
         heave_double_amplitude_m: stab.heave_double_amplitude_m,
-        oscillation_period_s: stab.period_s,
+        // A run that settles has no oscillation to give a period of.
+        oscillation_period_s: stab.period_s.filter(|_| stab.verdict != Verdict::Settles),
         settled_trim_deg: stab.mean_pitch_rad.to_degrees(),
         settled_depth_m: stab.mean_depth_m,
         first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),
@@ -236,6 +238,16 @@ pub fn steady_criterion(case: &Case) -> Option<SteadyCriterion> {
 /// Run a case from its already computed calm condition (which must be `calm_condition(case)`
 /// or that of a case differing only in its wave). The wall time covers the march and analysis.
 pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunError> {
+    run_case_with_progress(case, calm, &|_| {})
+}
+
+/// [`run_case_with`], calling `progress` with the simulated time at every step (for a progress
+/// bar on a long march).
+pub fn run_case_with_progress(
+    case: &Case,
+    calm: CalmCondition,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<RunResult, RunError> {
     let clock = Instant::now();
     let (eq, report, stability) = calm;
     let mut model = model_of(case);
@@ -299,6 +311,7 @@ pub fn run_case_with(case: &Case, calm: CalmCondition) -> Result<RunResult, RunE
             outside = Some(e);
             return ControlFlow::Break(());
         }
+        progress(s.t_s);
         signals.t_s.push(s.t_s);
         signals.heave_up_m.push(z_eq - y[DEPTH]);
         signals.pitch_rad.push(y[PITCH]);

@@ -346,6 +346,11 @@ fn every_class_of_bad_input_exits_2_naming_key_and_value_before_anything_runs() 
             vec!["--vary", "hull.lcg_from_transom_m=2"],
             vec!["hull.lcg_from_transom_m = 2", "inside the hull"],
         ),
+        // Valid but not a planing craft (a beam in millimetres): crate::plausibility.
+        (
+            vec!["--vary", "hull.beam_m=230"],
+            vec!["hull.beam_m = 230", "plausible"],
+        ),
         // Empty lists and ranges.
         (
             vec!["--vary", "hull.vcg_m="],
@@ -521,38 +526,50 @@ fn the_sbatch_script_runs_every_shard_as_an_array_task_would() {
 
 #[test]
 fn a_failed_case_is_a_row_with_status_and_reason_the_sweep_goes_on_and_exits_3() {
-    // With G 0.02 m from the transom of the 1.15 m hull no trim between −10° and 30° balances
-    // the pitch moment at rest: that case fails, the one at the preset's LCG does not.
+    // In λ/L 3 waves, H/B 0.333 marched at Δt 0.03 s (about ten steps per encounter period)
+    // drives the trim out of the model's physical range (crate::envelope): that case fails with
+    // the time and state. H/B 0.111 at Δt 0.004 s runs to its maximum duration (these coarse
+    // numerics leave a 0.4 % cycle-to-cycle change): `unsteady`, reported and not a failure.
     let dir = tempfile::tempdir().unwrap();
+    let cases = dir.path().join("cases.csv");
+    std::fs::write(
+        &cases,
+        "wave.length_over_hull,wave.height_over_beam,numerics.dt_s,numerics.sections\n\
+         3,0.111,0.004,30\n\
+         3,0.333,0.03,30\n",
+    )
+    .unwrap();
     let out = dir.path().join("sweep");
     planing()
         .args([
             "sweep",
             "--preset",
             "fridsma-b",
-            "--vary",
-            "hull.lcg_from_transom_m=0.02,0.44",
-            "--vary",
-            "numerics.sections=30",
-            "--vary",
-            "numerics.dt_s=0.004",
-            "--out",
+            "--what",
+            "waves",
+            "--cases",
         ])
+        .arg(&cases)
+        .arg("--out")
         .arg(&out)
         .assert()
         .code(3)
         .stderr(contains("1 of 2 sweep cases failed"))
+        .stderr(contains("case 1 (wave.length_over_hull = 3"))
         .stdout(contains(
             "2 cases, 2 computed, 0 from the journal, 1 failed",
-        ))
-        .stderr(contains("case 0 (hull.lcg_from_transom_m = 0.02"));
+        ));
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().collect();
     assert!(
-        rows[1].starts_with("0,0.02,30,0.004,failed,\"hull at rest: no trim"),
+        rows[1].starts_with("0,3,0.111,0.004,30,unsteady,\"no periodic state"),
         "{csv}"
     );
-    assert!(rows[2].starts_with("1,0.44,30,0.004,ok,,"), "{csv}");
+    assert!(
+        rows[2].starts_with("1,3,0.333,0.03,30,failed,\"trim (deg)")
+            && rows[2].contains("outside the model's physical range"),
+        "{csv}"
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
     assert_eq!(json["failed"], 1);

@@ -56,6 +56,9 @@ pub struct CalmRow {
     /// Fridsma's V/√L (knots, feet).
     pub v_over_sqrt_l: f64,
     pub speed_m_s: f64,
+    /// Speed in knots.
+    #[serde(default)]
+    pub speed_kn: f64,
     /// C_v = U/√(gB).
     pub beam_froude: f64,
     /// `ok`, or `failed` when the model has no result at this speed (`error` says why).
@@ -68,6 +71,15 @@ pub struct CalmRow {
     pub cg_rise_over_beam: Option<f64>,
     /// R_T/Δ, `R_T = (F_h + F_cfd) sinθ + D cosθ` (MODEL.md, "Totals").
     pub resistance_over_weight: Option<f64>,
+    /// R_T in N and kN, and the effective power `P_E = R_T U` in kW and mechanical hp.
+    #[serde(default)]
+    pub resistance_n: Option<f64>,
+    #[serde(default)]
+    pub resistance_kn: Option<f64>,
+    #[serde(default)]
+    pub effective_power_kw: Option<f64>,
+    #[serde(default)]
+    pub effective_power_hp: Option<f64>,
     /// Pressure part `(F_h + F_cfd) sinθ / Δ`.
     pub pressure_resistance_over_weight: Option<f64>,
     /// Friction part `D cosθ / Δ`.
@@ -131,12 +143,17 @@ impl CalmRow {
         CalmRow {
             v_over_sqrt_l: case.v_over_sqrt_l(),
             speed_m_s: case.speed_m_s,
+            speed_kn: crate::units::knots_from_m_s(case.speed_m_s),
             beam_froude: case.beam_froude(),
             status: PointStatus::Ok,
             trim_deg: None,
             cg_rise_m: None,
             cg_rise_over_beam: None,
             resistance_over_weight: None,
+            resistance_n: None,
+            resistance_kn: None,
+            effective_power_kw: None,
+            effective_power_hp: None,
             pressure_resistance_over_weight: None,
             friction_resistance_over_weight: None,
             wetted_keel_over_beam: None,
@@ -214,6 +231,11 @@ pub fn calm_row(
             row.cg_rise_m = Some(r.cg_rise_m);
             row.cg_rise_over_beam = Some(r.cg_rise_over_beam);
             row.resistance_over_weight = Some(r.resistance_over_weight);
+            let p_kw = crate::units::effective_power_kw(r.resistance_n, case.speed_m_s);
+            row.resistance_n = Some(r.resistance_n);
+            row.resistance_kn = Some(r.resistance_n / 1000.0);
+            row.effective_power_kw = Some(p_kw);
+            row.effective_power_hp = Some(crate::units::horsepower_from_kw(p_kw));
             row.pressure_resistance_over_weight = Some(r.pressure_resistance_over_weight);
             row.friction_resistance_over_weight = Some(r.friction_resistance_over_weight);
             row.wetted_keel_over_beam = Some(r.wetted_keel_over_beam);
@@ -243,7 +265,8 @@ pub fn calm_row(
             row.verdict = Some(s.verdict);
             row.pitch_amplitude_deg = da_deg.map(|d| 0.5 * d);
             row.pitch_double_amplitude_deg = da_deg;
-            row.porpoising_period_s = s.period_s;
+            // A run that settles has no oscillation to give a period of.
+            row.porpoising_period_s = s.period_s.filter(|_| s.verdict != Verdict::Settles);
             row.heave_double_amplitude_m = finite(s.heave_double_amplitude_m);
             row.oscillation_cycles = Some(s.cycles_found);
             row.settled_trim_deg =

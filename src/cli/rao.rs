@@ -1,11 +1,12 @@
 //! `planing rao`: a case over a grid of regular waves; rao.csv and the seed's Figs 16–19 plot.
 
-use super::case_args::{CaseArgs, CaseSource};
+use super::case_args::{CaseArgs, CaseSource, resolve_checked};
 use super::shard_args;
 use anyhow::Result;
 use clap::Args;
-use planing::io::output::{create_dir, write_csv};
+use planing::io::output::{create_dir, write_csv, write_json};
 use planing::io::plot::Figure as _;
+use planing::plausibility::Scope;
 use planing::rao::grid::parse_list;
 use planing::rao::plot::{Curve, rao_panel};
 use planing::rao::{RaoError, RaoStudy, RaoSweep, point_count, run_study, run_study_where};
@@ -34,7 +35,7 @@ pub struct RaoArgs {
     /// Number of stations.
     #[arg(long, value_name = "N")]
     pub sections: Option<usize>,
-    /// Integrator: pce, pca, rk4, rkm, rkf.
+    /// Integrator: pce, pca, rk4, rkm, rkf, dopri (adaptive).
     #[arg(long, value_name = "NAME")]
     pub integrator: Option<String>,
     /// Maximum simulated duration of each run (s); runs stop earlier once steady.
@@ -65,6 +66,14 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         duration: args.duration,
     };
     let file = case_args.case_file()?;
+    // The hull, water and speed before the grid (each point's wave is the grid's own).
+    resolve_checked(
+        &file,
+        Scope {
+            speed: true,
+            wave: false,
+        },
+    )?;
     let study = RaoStudy {
         label: file.name.clone().unwrap_or_else(|| "case".to_owned()),
         lambda_over_l: parse_list("--lambda-over-l", &args.lambda_over_l)?,
@@ -102,13 +111,39 @@ pub fn run(args: &RaoArgs) -> Result<()> {
     };
     write_csv(&out.join("rao.csv"), &sweep.rows)?;
     write_plot(&sweep, &out)?;
+    let (failed, unsteady) = (sweep.failed(), sweep.unsteady());
+    // The counts, and which points failed or are unsteady and why (no wall time, so a resumed
+    // sweep writes the same file).
+    let flagged: Vec<_> = sweep
+        .rows
+        .iter()
+        .filter(|r| !r.reason.is_empty())
+        .map(|r| {
+            serde_json::json!({
+                "lambda_over_l": r.lambda_over_l,
+                "h_over_b": r.h_over_b,
+                "status": r.status,
+                "reason": r.reason,
+            })
+        })
+        .collect();
+    write_json(
+        &out.join("rao_summary.json"),
+        &serde_json::json!({
+            "study": sweep.label,
+            "points": sweep.rows.len(),
+            "ok": sweep.rows.len() - failed - unsteady,
+            "unsteady": unsteady,
+            "failed": failed,
+            "flagged": flagged,
+        }),
+    )?;
     print_table(&sweep);
     println!(
-        "wrote {} (rao.csv, rao.svg, rao.png) in {:.1} s",
+        "wrote {} (rao.csv, rao_summary.json, rao.svg, rao.png) in {:.1} s",
         out.display(),
         clock.elapsed().as_secs_f64()
     );
-    let (failed, unsteady) = (sweep.failed(), sweep.unsteady());
     println!(
         "{} points: {} ok, {unsteady} unsteady (statistics of an unsteady record), {failed} failed",
         sweep.rows.len(),
@@ -126,7 +161,10 @@ fn write_plot(sweep: &RaoSweep, out: &std::path::Path) -> Result<()> {
     let curves: Vec<Curve> = heights
         .iter()
         .map(|&h| Curve {
-            label: format!("present, H/B {h:.3}"),
+            label: format!(
+                "present, H/B {h:.3} (H {:.3} m)",
+                h * sweep.case.hull.beam_m
+            ),
             rows: sweep
                 .rows
                 .iter()
@@ -168,10 +206,12 @@ fn write_plot(sweep: &RaoSweep, out: &std::path::Path) -> Result<()> {
         }
     };
     let title = format!(
-        "{}: β {:.0}°, V/√L {:.2}{data_note}",
+        "{}: β {:.0}°, {:.1} kn (V/√L {:.2}), λ/L over L = {:.2} m{data_note}",
         sweep.label,
         sweep.case.hull.deadrise_rad.to_degrees(),
+        planing::units::knots_from_m_s(sweep.case.speed_m_s),
         sweep.case.v_over_sqrt_l(),
+        sweep.case.hull.length_m,
     );
     rao_panel(&title, &curves, &fridsma, &zarnick).write_svg_and_png(&out.join("rao"))?;
     Ok(())

@@ -150,6 +150,15 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     }
     let (prepared, out) = prepare(args)?;
     let total = prepared.jobs.len();
+    for w in prepared.warnings.iter().take(10) {
+        eprintln!("warning: {w}");
+    }
+    if prepared.warnings.len() > 10 {
+        eprintln!(
+            "warning: {} more distinct plausibility warnings",
+            prepared.warnings.len() - 10
+        );
+    }
     if args.slurm {
         return write_slurm(args, &prepared, &out);
     }

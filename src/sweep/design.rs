@@ -23,6 +23,7 @@ use crate::io::case::{Case, CaseError, CaseFile, QuadratureKind};
 use crate::io::output::{OutputError, csv_string, write_json, write_text};
 use crate::io::plot::{Chart, Figure as _, Panel, PlotError};
 use crate::io::presets::regular_wave;
+use crate::plausibility::{Scope, require_plausible};
 use crate::rao::{DEFAULT_H_OVER_B, RaoRow};
 use crate::run::{CalmCondition, calm_condition, rest_attitude, run_case_with};
 use serde::{Deserialize, Serialize};
@@ -146,6 +147,8 @@ pub struct Prepared {
     pub jobs: Vec<Job>,
     /// The header of sweep.csv.
     pub header: Vec<String>,
+    /// Plausibility warnings of the cases, each once.
+    pub warnings: Vec<String>,
 }
 
 /// sweep.csv in memory: the header and one record per case, in case order.
@@ -260,6 +263,7 @@ pub fn prepare(
     }
     let porpoising = PorpoisingSettings::default();
     let mut jobs = Vec::with_capacity(design.cases.len());
+    let mut warnings: Vec<String> = Vec::new();
     for index in 0..design.cases.len() {
         let file = design.case_file(&base, index)?;
         let case = file.resolve().map_err(|e| {
@@ -273,6 +277,29 @@ pub fn prepare(
                 format!("values for which case {index} is valid; it is not: {e}"),
             )
         })?;
+        // The plausibility of a planing craft, as for a case file given to `run`
+        // (crate::plausibility): an error refuses the sweep, warnings are kept once each.
+        let scope = Scope {
+            speed: true,
+            wave: study == Study::Waves,
+        };
+        match require_plausible(&file, &case, scope) {
+            Ok(found) => {
+                for w in found {
+                    let text = w.to_string();
+                    if !warnings.contains(&text) {
+                        warnings.push(text);
+                    }
+                }
+            }
+            Err(e) => {
+                return Err(invalid(
+                    &design.keys.join(", "),
+                    design.describe(index),
+                    format!("values for which case {index} is a plausible planing craft: {e}"),
+                ));
+            }
+        }
         if study == Study::Calm {
             let settings = calm_settings(&porpoising, case.numerics.duration_s);
             settings.validate(case.numerics.dt_s).map_err(|e| {
@@ -353,6 +380,7 @@ pub fn prepare(
         },
         jobs,
         header,
+        warnings,
     })
 }
 
