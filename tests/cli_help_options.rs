@@ -9,8 +9,8 @@ fn planing() -> Command {
     Command::cargo_bin("planing").unwrap()
 }
 
-const SUBCOMMANDS: [&str; 7] = [
-    "run", "calm", "rao", "validate", "converge", "sections", "presets",
+const SUBCOMMANDS: [&str; 9] = [
+    "run", "calm", "rao", "validate", "converge", "sections", "presets", "sweep", "merge",
 ];
 
 /// The long options a help text lists with their value placeholder (`None` for a flag).
@@ -45,6 +45,9 @@ fn sample_value(name: &str, placeholder: &str) -> &'static str {
         ("rtol", _) => "1e-6",
         ("dt", "LIST") => "0.002,0.001",
         ("h-over-b", _) => "0.111",
+        ("shard", _) => "0/2",
+        ("what", _) => "calm",
+        ("vary", _) => "hull.vcg_m=0.06",
         (_, "NAME") => "rk4",
         (_, "FROM:TO:STEP" | "LIST|FROM:TO:STEP") => "4:4:1",
         (_, "LIST") => "80,240",
@@ -103,6 +106,9 @@ fn every_listed_option_of_every_subcommand_is_accepted() {
             }
             if sub == "rao" && name != "lambda-over-l" {
                 c.args(["--lambda-over-l", "3"]);
+            }
+            if sub == "sweep" && name != "vary" && name != "cases" {
+                c.args(["--vary", "hull.vcg_m=0.06"]);
             }
             let out = c
                 .timeout(std::time::Duration::from_secs(60))

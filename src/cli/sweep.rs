@@ -59,7 +59,8 @@ pub struct SweepArgs {
     /// running.
     #[arg(long)]
     pub slurm: bool,
-    /// With --slurm: submit both (the merge with --dependency=afterok on the array).
+    /// Write the Slurm scripts as --slurm does and submit both (the merge with
+    /// --dependency=afterok on the array).
     #[arg(long)]
     pub submit: bool,
     /// With --slurm: number of shards, one per array task (default min(cases, 100)).
@@ -89,8 +90,8 @@ fn invalid(field: &str, value: impl ToString, allowed: impl ToString) -> CaseErr
 
 /// Every check on the input, then the cases built and resolved.
 fn prepare(args: &SweepArgs) -> Result<(Prepared, PathBuf)> {
-    let study = Study::parse(&args.what)?;
     let base = args.source.case_file()?;
+    let study = Study::parse(&args.what)?;
     let (design, source) = match &args.cases {
         Some(path) => (Design::from_csv(path)?, Source::CasesFile(path.clone())),
         None => {
@@ -131,10 +132,8 @@ fn prepare(args: &SweepArgs) -> Result<(Prepared, PathBuf)> {
 
 pub fn run(args: &SweepArgs) -> Result<()> {
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
-    if args.submit && !args.slurm {
-        return Err(invalid("--submit", "given", "with --slurm").into());
-    }
-    if args.slurm && shard.is_some() {
+    let slurm = args.slurm || args.submit;
+    if slurm && shard.is_some() {
         return Err(invalid("--shard", "given with --slurm", "one of the two").into());
     }
     for (flag, v) in [
@@ -159,7 +158,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
             prepared.warnings.len() - 10
         );
     }
-    if args.slurm {
+    if slurm {
         return write_slurm(args, &prepared, &out);
     }
     create_dir(&out)?;
