@@ -33,7 +33,7 @@
 //! 0.3–0.9, LCG/L 0.30–0.45, VCG/B 0.15–0.40, k/L 0.22–0.30, β 5°–35°, V/√L 2–8) passes
 //! without an error (`tests/consistency_plausibility.rs`).
 
-use crate::io::case::{Case, CaseFile};
+use crate::io::case::{Case, CaseFile, is_not_given};
 use crate::units;
 use crate::waves::Wave;
 use std::fmt;
@@ -333,14 +333,21 @@ pub fn check(file: &CaseFile, case: &Case, scope: Scope) -> Vec<Finding> {
     }
 
     // Deadrise.
-    if let Some(s) = DEADRISE_DEG.severity(h.deadrise_deg) {
-        let hint = if h.deadrise_deg < DEADRISE_DEG.plausible.0
-            && DEADRISE_DEG.usual_contains(h.deadrise_deg.to_degrees())
+    // As written in the file; a hull from an offsets table leaves it out and has its transom
+    // section's.
+    let deadrise_deg = if is_not_given(&h.deadrise_deg) {
+        hull.deadrise_rad.to_degrees()
+    } else {
+        h.deadrise_deg
+    };
+    if let Some(s) = DEADRISE_DEG.severity(deadrise_deg) {
+        let hint = if deadrise_deg < DEADRISE_DEG.plausible.0
+            && DEADRISE_DEG.usual_contains(deadrise_deg.to_degrees())
         {
             format!(
                 "did you type radians? {} rad is {:.1}°",
-                h.deadrise_deg,
-                h.deadrise_deg.to_degrees()
+                deadrise_deg,
+                deadrise_deg.to_degrees()
             )
         } else {
             String::new()
@@ -348,7 +355,7 @@ pub fn check(file: &CaseFile, case: &Case, scope: Scope) -> Vec<Finding> {
         push(
             s,
             "hull.deadrise_deg",
-            h.deadrise_deg,
+            deadrise_deg,
             format!(
                 "planing hulls have {}° (Savitsky 1964, Fridsma 1969)",
                 range_text(DEADRISE_DEG.usual)

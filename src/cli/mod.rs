@@ -4,6 +4,7 @@
 pub mod calm;
 pub mod case_args;
 pub mod converge;
+pub mod hull;
 pub mod merge;
 pub mod rao;
 pub mod run;
@@ -50,6 +51,10 @@ pub enum Command {
     /// Join the shards of a `sweep`, `calm` or `rao` run with --shard into the files the
     /// unsharded run writes.
     Merge(merge::MergeArgs),
+    /// The hull at rest and its lines: displaced volume, LCB, floating attitude and draft,
+    /// wetted keel and chine lengths and wetted area in hull.json; profile, half-breadth and
+    /// body plan in lines.svg and lines.png.
+    Hull(hull::HullArgs),
     /// List the built-in presets, or print one as a case file.
     Presets {
         /// Print this preset as TOML.
