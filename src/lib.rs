@@ -10,8 +10,8 @@
 //! ```text
 //! hull → waves → strip (sections, quadrature, integrals C_A…C_R) → dynamics (2×2 solve,
 //! friction, right-hand side) → integrate (fixed-step schemes, Dormand–Prince) → simulate
-//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end;
-//! hydrostatics at rest)
+//! (march) → equilibrium (running attitude, porpoising) → stability (eigenvalues) → run (one
+//! case end to end; hydrostatics at rest)
 //! → analysis (statistics, steady state, RMSE) → studies (calm, rao, verify, validate; sweep)
 //! → io (case files, presets, CSV/JSON, plots, report)
 //! ```
@@ -37,6 +37,7 @@
 //! | [`simulate`] | time marching with divergence checks (a hull out of the water flies on) |
 //! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
+//! | [`stability`] | the linearised system there: eigenvalues, modes, stability derivatives, verdicts |
 //! | [`run`] | one case end to end: rest, running attitude, wave run, steady response, flights |
 //! | [`hydrostatics`] | the hull at rest (`planing hull`): volume, LCB, attitude, wetted lengths, lines |
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
@@ -69,6 +70,7 @@ pub mod roots;
 pub mod run;
 pub mod savitsky;
 pub mod simulate;
+pub mod stability;
 pub mod strip;
 pub mod sweep;
 pub mod units;

@@ -31,6 +31,7 @@ use crate::equilibrium::{Attitude, EquilibriumError};
 use crate::io::case::Case;
 use crate::run::{calm_condition_from_rest, rest_attitude};
 use crate::savitsky::{SavitskyInput, SavitskyResult, savitsky};
+use crate::stability::{EigenVerdict, Method as StabilityMethod};
 use crate::sweep::status::PointStatus;
 use crate::sweep::{self, Outcome, SweepError};
 use crate::waves::Wave;
@@ -104,6 +105,16 @@ pub struct CalmRow {
     pub heave_double_amplitude_m: Option<f64>,
     /// Complete pitch cycles found after the transient.
     pub oscillation_cycles: Option<usize>,
+    /// How stability was judged: march, eigen or both (`[numerics] stability`).
+    pub stability_method: Option<StabilityMethod>,
+    /// The eigenvalues' verdict: stable, porpoising or divergent (eigen, both).
+    pub eigen_verdict: Option<EigenVerdict>,
+    /// Frequency of the growing oscillation when the eigenvalues say porpoising (Hz).
+    pub porpoising_frequency_hz: Option<f64>,
+    /// The march's own verdict when it ran.
+    pub march_verdict: Option<Verdict>,
+    /// Both: whether the eigenvalues and the march agree.
+    pub verdicts_agree: Option<bool>,
     /// Mean trim of the calm run after the transient (deg): where it settles or oscillates.
     pub settled_trim_deg: Option<f64>,
     /// Savitsky (1964) running trim (deg).
@@ -165,6 +176,11 @@ impl CalmRow {
             porpoising_period_s: None,
             heave_double_amplitude_m: None,
             oscillation_cycles: None,
+            stability_method: None,
+            eigen_verdict: None,
+            porpoising_frequency_hz: None,
+            march_verdict: None,
+            verdicts_agree: None,
             settled_trim_deg: None,
             savitsky_trim_deg: None,
             savitsky_cg_rise_over_beam: None,
@@ -271,6 +287,11 @@ pub fn calm_row(
             row.porpoising_period_s = s.period_s.filter(|_| s.verdict != Verdict::Settles);
             row.heave_double_amplitude_m = finite(s.heave_double_amplitude_m);
             row.oscillation_cycles = Some(s.cycles_found);
+            row.stability_method = Some(r.stability_method);
+            row.eigen_verdict = r.eigen_verdict;
+            row.porpoising_frequency_hz = r.porpoising_frequency_hz;
+            row.march_verdict = r.march_verdict;
+            row.verdicts_agree = r.verdicts_agree;
             row.settled_trim_deg =
                 (s.verdict != Verdict::Diverged).then(|| s.mean_pitch_rad.to_degrees());
             if let Some(d) = &s.divergence {

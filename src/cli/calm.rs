@@ -49,6 +49,10 @@ pub struct CalmCase {
     /// Simulated time of each speed's calm march (s); default 20.
     #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub duration: Option<f64>,
+    /// How each speed's stability is judged: eigen (default: eigenvalues of the linearised
+    /// system), march (the time-domain porpoising march) or both.
+    #[arg(long, value_name = "METHOD")]
+    pub stability: Option<String>,
 }
 
 impl CalmCase {
@@ -68,6 +72,7 @@ impl CalmCase {
             sections: self.sections,
             integrator: self.integrator.clone(),
             duration: self.duration,
+            stability: self.stability.clone(),
         }
     }
 }
