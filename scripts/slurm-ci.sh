@@ -65,10 +65,11 @@ cat "$WORK"/array/slurm/*.out
 same_files "$WORK/whole" "$WORK/array"
 
 # --- 3. --submit, scancel one task, resubmit it, merge job -------------------------------------
-# Cases of about a second each (100 s calm march at Δt 0.0005 s), one CPU per task, so a task
-# can be cancelled between cases.
+# Cases of about a second each (a 100 s calm march at Δt 0.0005 s: the stability judged by the
+# march, not the eigenvalues), one CPU per task, so a task can be cancelled between cases.
 SLOW=(sweep --preset fridsma-b --vary speed.v_over_sqrt_l=4,5,6 --vary hull.lcg_from_transom_m=0.40,0.44
-  --vary numerics.sections=60 --vary numerics.dt_s=0.0005 --vary numerics.duration_s=100)
+  --vary numerics.sections=60 --vary numerics.dt_s=0.0005 --vary numerics.duration_s=100
+  --vary numerics.stability=march)
 "$BIN" "${SLOW[@]}" --out "$WORK/slow-whole"
 out=$("$BIN" "${SLOW[@]}" --out "$WORK/slow" --slurm --submit --shards 2 --max-running 1 --cpus-per-task 1)
 echo "$out"
