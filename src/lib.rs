@@ -46,7 +46,7 @@
 //! | [`verify`] | convergence over sections, time step and integrator; sectional distributions |
 //! | [`validate`] | the validation report against Fridsma, Zarnick and Savitsky |
 //! | [`reference`](mod@reference) | embedded reference data with provenance |
-//! | [`io`] | case files, presets, output files, plots |
+//! | [`io`] | case files, presets, output files (one labelled `Dataset` behind netCDF and Python), plots |
 
 pub mod analysis;
 pub mod calm;

@@ -3,6 +3,7 @@
 //! summary.json.
 
 use super::case_args::CaseArgs;
+use super::format::{Table, TableFormat, write_table};
 use anyhow::Result;
 use clap::Args;
 use planing::calm::measured;
@@ -12,7 +13,7 @@ use planing::calm::speeds::{SpeedRange, SpeedUnit, below_planing_warning};
 use planing::calm::summary::{CalmSummary, SummaryInputs};
 use planing::calm::{CalmRow, sweep};
 use planing::io::case::CaseError;
-use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::output::{create_dir, write_json};
 use planing::io::presets;
 use planing::sweep::status::check_points;
 use std::path::PathBuf;
@@ -57,10 +58,13 @@ pub struct CalmArgs {
     /// Initial pitch disturbance from the steady attitude (deg).
     #[arg(long, value_name = "DEG", default_value_t = 0.2)]
     pub disturbance_deg: f64,
+    /// Table file format(s): csv, netcdf, or both (csv,netcdf).
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "csv")]
+    pub format: Vec<TableFormat>,
 }
 
 /// File names inside the output directory.
-const CSV_NAME: &str = "calm.csv";
+const CSV_STEM: &str = "calm";
 const SUMMARY_NAME: &str = "summary.json";
 const JOURNAL_NAME: &str = "calm-journal.jsonl";
 
@@ -178,12 +182,23 @@ pub fn run(args: &CalmArgs) -> Result<()> {
             eprintln!("warning: model at V/√L {:.2}: {}", r.v_over_sqrt_l, r.error);
         }
     }
-    write_csv(&out.join(CSV_NAME), &result.rows)?;
+    let tables = write_table(
+        &out,
+        &args.format,
+        &Table {
+            stem: CSV_STEM,
+            dim: "v_over_sqrt_l",
+            title: "planing calm: calm-water speed sweep",
+            file: &file,
+            case: &case,
+            rows: &result.rows,
+        },
+    )?;
     let plot_files = write_plots(
         &out,
         &charts(&case, particulars, &result.rows, &measured_points),
     )?;
-    let mut files = vec![CSV_NAME.to_owned()];
+    let mut files = tables;
     files.extend(
         plot_files
             .iter()

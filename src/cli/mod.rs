@@ -4,6 +4,7 @@
 pub mod calm;
 pub mod case_args;
 pub mod converge;
+pub mod format;
 pub mod rao;
 pub mod run;
 pub mod sections;

@@ -1,9 +1,10 @@
 //! `planing rao`: a case over a grid of regular waves; rao.csv and the seed's Figs 16–19 plot.
 
 use super::case_args::{CaseArgs, CaseSource};
+use super::format::{Table, TableFormat, write_table};
 use anyhow::Result;
 use clap::Args;
-use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::output::{create_dir, write_json};
 use planing::io::plot::Figure as _;
 use planing::rao::grid::parse_list;
 use planing::rao::plot::{Curve, rao_panel};
@@ -41,6 +42,9 @@ pub struct RaoArgs {
     /// Reuse the finished runs recorded in <out>/rao.journal.jsonl.
     #[arg(long)]
     pub resume: bool,
+    /// Table file format(s): csv, netcdf, or both (csv,netcdf).
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "csv")]
+    pub format: Vec<TableFormat>,
 }
 
 pub fn run(args: &RaoArgs) -> Result<()> {
@@ -73,7 +77,18 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         Err(RaoError::Case(e)) => return Err(e.into()),
         other => other?,
     };
-    write_csv(&out.join("rao.csv"), &sweep.rows)?;
+    let tables = write_table(
+        &out,
+        &args.format,
+        &Table {
+            stem: "rao",
+            dim: "point",
+            title: "planing rao: regular-wave responses",
+            file: &study.file,
+            case: &sweep.case,
+            rows: &sweep.rows,
+        },
+    )?;
     write_plot(&sweep, &out)?;
     let (failed, unsteady) = (sweep.failed(), sweep.unsteady());
     // The counts, and which points failed or are unsteady and why (no wall time, so a resumed
@@ -104,8 +119,9 @@ pub fn run(args: &RaoArgs) -> Result<()> {
     )?;
     print_table(&sweep);
     println!(
-        "wrote {} (rao.csv, rao_summary.json, rao.svg, rao.png) in {:.1} s",
+        "wrote {} ({}, rao_summary.json, rao.svg, rao.png) in {:.1} s",
         out.display(),
+        tables.join(", "),
         clock.elapsed().as_secs_f64()
     );
     println!(

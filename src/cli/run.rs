@@ -1,10 +1,11 @@
 //! `planing run`: one case, written to history.csv and summary.json.
 
 use super::case_args::CaseArgs;
+use super::format::{Table, TableFormat, write_table};
 use anyhow::Result;
 use clap::Args;
 use planing::diagnostics::{check_case, require_steady};
-use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::output::{create_dir, write_json};
 use planing::io::summary::RunSummary;
 use planing::run::run_case;
 use planing::strip::quadrature::QuadratureChoice;
@@ -21,6 +22,9 @@ pub struct RunArgs {
     /// equilibrium with its limit cycle.
     #[arg(long)]
     pub require_steady: bool,
+    /// Table file format(s): csv, netcdf, or both (csv,netcdf).
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "csv")]
+    pub format: Vec<TableFormat>,
 }
 
 pub fn run(args: &RunArgs) -> Result<()> {
@@ -38,7 +42,18 @@ pub fn run(args: &RunArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&case.name));
     create_dir(&out)?;
-    write_csv(&out.join("history.csv"), &result.history)?;
+    write_table(
+        &out,
+        &args.format,
+        &Table {
+            stem: "history",
+            dim: "t_s",
+            title: "planing run: history",
+            file: &file,
+            case: &result.case,
+            rows: &result.history,
+        },
+    )?;
     let summary = RunSummary::new(&file, &result);
     write_json(&out.join("summary.json"), &summary)?;
     // The case's own warnings were printed before the run; the rest come from the run.

@@ -1,0 +1,122 @@
+"""The Python package and the CLI run the same core: equal summaries, and netCDF files that
+hold exactly the numbers of the CSV files written beside them."""
+
+import csv
+import json
+import math
+import pathlib
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import planing
+from conftest import run_cli
+
+# Both sides run the same compiled core on the same case, so they agree to round-off; 1e-12
+# relative leaves room only for the JSON text round trip (which is exact with float_roundtrip).
+REL_TOL = 1e-12
+# Cost figures differ from run to run by nature.
+TIMING_KEYS = {"wall_time_s", "station_evaluations_per_s"}
+
+
+def assert_same(a, b, path="summary"):
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and set(a) == set(b), f"{path}: keys {set(a) ^ set(b)}"
+        for k in a:
+            if k not in TIMING_KEYS:
+                assert_same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_same(x, y, f"{path}[{i}]")
+    elif isinstance(a, float) or isinstance(b, float):
+        assert math.isclose(a, b, rel_tol=REL_TOL, abs_tol=1e-300), f"{path}: {a} != {b}"
+    else:
+        assert a == b, f"{path}: {a!r} != {b!r}"
+
+
+def test_preset_summary_equals_cli_summary_json(cli, tmp_path):
+    run_cli(cli, "run", "--preset", "fridsma-b", "--out", str(tmp_path))
+    expected = json.loads((tmp_path / "summary.json").read_text())
+    result = planing.run(planing.preset("fridsma-b"))
+    assert_same(expected, result.summary)
+
+
+def test_wave_run_summary_equals_cli_summary_json(cli, tmp_path):
+    run_cli(cli, "run", "--preset", "fridsma-b", "--lambda-over-l", "4", "--h-over-b", "0.111",
+            "--out", str(tmp_path))
+    expected = json.loads((tmp_path / "summary.json").read_text())
+    case = planing.preset("fridsma-b")
+    case.wave = {"kind": "regular", "height_over_beam": 0.111, "length_over_hull": 4.0}
+    result = planing.run(case)
+    assert_same(expected, result.summary)
+    assert result.summary["response"] is not None
+
+
+def read_csv(path: pathlib.Path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [r[k] for r in rows] for k in rows[0]}
+
+
+def assert_netcdf_equals_csv(nc: pathlib.Path, table: pathlib.Path, dim: str):
+    ds = xr.open_dataset(nc, engine="scipy")
+    columns = read_csv(table)
+    assert set(columns) == set(ds.variables) - {k for k in ds.variables if k.endswith("_strlen")}
+    n = len(next(iter(columns.values())))
+    assert ds.sizes[dim] == n
+    for name, fields in columns.items():
+        values = ds[name].values
+        assert ds[name].dims == (dim,)
+        for field, value in zip(fields, values):
+            if isinstance(value, (bytes, str)):
+                value = value.decode() if isinstance(value, bytes) else value
+                assert value == field, f"{name}: {value!r} != {field!r}"
+            elif field == "":
+                assert np.isnan(value), f"{name}: empty field, {value} in the file"
+            elif field in ("true", "false"):
+                assert bool(value) == (field == "true"), name
+            else:
+                # The CSV's shortest round-trip text parses to the very double in the file.
+                assert float(field) == float(value), f"{name}: {field} != {value}"
+        if np.issubdtype(values.dtype, np.floating) and "flag_values" not in ds[name].attrs:
+            assert "units" in ds[name].attrs, f"{name} has CF units"
+    assert ds.attrs["planing_version"] == planing.__version__
+    assert "[hull]" in ds.attrs["case"]
+    return ds
+
+
+def test_run_history_netcdf_equals_csv(cli, tmp_path):
+    run_cli(cli, "run", "--preset", "fridsma-b", "--format", "csv,netcdf", "--out", str(tmp_path))
+    ds = assert_netcdf_equals_csv(tmp_path / "history.nc", tmp_path / "history.csv", "t_s")
+    assert ds["pitch_deg"].attrs["units"] == "degree"
+    assert ds["t_s"].attrs["units"] == "s"
+    assert ds["rise_rate_m_s"].attrs["units"] == "m s-1"
+
+
+def test_rao_netcdf_equals_csv(cli, tmp_path):
+    run_cli(cli, "rao", "--preset", "fridsma-b", "--lambda-over-l", "2,4",
+            "--format", "csv,netcdf", "--out", str(tmp_path))
+    ds = assert_netcdf_equals_csv(tmp_path / "rao.nc", tmp_path / "rao.csv", "point")
+    assert ds["encounter_frequency_rad_s"].attrs["units"] == "rad s-1"
+
+
+def test_calm_netcdf_equals_csv(cli, tmp_path):
+    run_cli(cli, "calm", "--preset", "fridsma-b", "--speeds", "4:6:1",
+            "--format", "csv,netcdf", "--out", str(tmp_path))
+    assert_netcdf_equals_csv(tmp_path / "calm.nc", tmp_path / "calm.csv", "v_over_sqrt_l")
+
+
+def test_netcdf_only_writes_no_csv(cli, tmp_path):
+    run_cli(cli, "run", "--preset", "fridsma-b", "--format", "netcdf", "--out", str(tmp_path))
+    assert (tmp_path / "history.nc").exists() and not (tmp_path / "history.csv").exists()
+
+
+def test_python_sweeps_equal_the_cli_tables(cli, tmp_path):
+    run_cli(cli, "calm", "--preset", "fridsma-b", "--speeds", "4:6:1", "--out", str(tmp_path))
+    columns = read_csv(tmp_path / "calm.csv")
+    ds = planing.calm("fridsma-b", speeds=[4, 5, 6])
+    assert list(ds.v_over_sqrt_l.values) == [float(v) for v in columns["v_over_sqrt_l"]]
+    for name in ("trim_deg", "cg_rise_m", "resistance_over_weight", "savitsky_trim_deg"):
+        assert [float(v) for v in columns[name]] == list(ds[name].values), name

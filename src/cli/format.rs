@@ -1,0 +1,62 @@
+//! `--format csv|netcdf` (or both, `csv,netcdf`): which table files a command writes, from the
+//! one labelled container ([`planing::io::dataset::Dataset`]) for netCDF.
+
+use anyhow::Result;
+use clap::ValueEnum;
+use planing::io::case::{Case, CaseFile};
+use planing::io::dataset::Dataset;
+use planing::io::netcdf::write_netcdf;
+use planing::io::output::write_csv;
+use serde::Serialize;
+use std::path::Path;
+
+/// A table file format.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TableFormat {
+    /// `<name>.csv`, unit-named columns.
+    Csv,
+    /// `<name>.nc`, netCDF-3 classic with CF units and the case, model and numerics as
+    /// attributes (readable by xarray with scipy, netCDF4 or any netCDF library).
+    Netcdf,
+}
+
+/// What to write one table with.
+pub struct Table<'a, T> {
+    /// File stem: rao → rao.csv / rao.nc.
+    pub stem: &'a str,
+    /// The dimension along the rows (its column, if any, is the coordinate).
+    pub dim: &'a str,
+    pub title: &'a str,
+    pub file: &'a CaseFile,
+    pub case: &'a Case,
+    pub rows: &'a [T],
+}
+
+/// Write `table` into `out` in each of `formats`; returns the file names written.
+pub fn write_table<T: Serialize>(
+    out: &Path,
+    formats: &[TableFormat],
+    table: &Table<T>,
+) -> Result<Vec<String>> {
+    let mut names = Vec::new();
+    for f in formats {
+        match f {
+            TableFormat::Csv => {
+                let name = format!("{}.csv", table.stem);
+                write_csv(&out.join(&name), table.rows)?;
+                names.push(name);
+            }
+            TableFormat::Netcdf => {
+                let name = format!("{}.nc", table.stem);
+                let ds = Dataset::from_rows(table.dim, table.rows)?.with_case(
+                    table.title,
+                    table.file,
+                    table.case,
+                );
+                write_netcdf(&out.join(&name), &ds)?;
+                names.push(name);
+            }
+        }
+    }
+    Ok(names)
+}
