@@ -10,10 +10,12 @@
 use numpy::IntoPyArray;
 use planing::calm::{CalmError, sweep as calm_sweep};
 use planing::equilibrium::porpoising::PorpoisingSettings;
+use planing::io::case::Case;
 use planing::io::case::{CaseError, CaseFile};
 use planing::io::dataset::{Dataset, Values};
 use planing::io::presets as preset_files;
 use planing::io::summary::RunSummary;
+use planing::plausibility::{Scope, require_plausible};
 use planing::rao::{RaoError, RaoStudy, run_study};
 use planing::run::run_case;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -87,6 +89,42 @@ fn case_file(py: Python<'_>, json: &str) -> PyResult<CaseFile> {
 
 fn to_json<T: serde::Serialize>(value: &T) -> PyResult<String> {
     serde_json::to_string(value).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// Resolve `file` and apply the CLI's plausibility checks over `scope` (`resolve_checked` in
+/// `src/cli/case_args.rs`): an implausible value is a `CaseError` naming its field; the
+/// warnings become Python `UserWarning`s.
+fn resolve_checked(py: Python<'_>, file: &CaseFile, scope: Scope) -> PyResult<Case> {
+    let case = file.resolve().map_err(|e| from_case_error(py, &e))?;
+    match require_plausible(file, &case, scope) {
+        Ok(warnings) => {
+            let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+            for w in warnings {
+                PyErr::warn(
+                    py,
+                    &category,
+                    &std::ffi::CString::new(w.to_string()).unwrap_or_default(),
+                    2,
+                )?;
+            }
+            Ok(case)
+        }
+        Err(bad) => {
+            let first = &bad.0[0];
+            let allowed = if first.hint.is_empty() {
+                first.reason.clone()
+            } else {
+                format!("{} ({})", first.reason, first.hint)
+            };
+            Err(case_error(
+                py,
+                bad.to_string(),
+                &first.field,
+                &first.value.to_string(),
+                &allowed,
+            ))
+        }
+    }
 }
 
 /// The names of the built-in presets.
@@ -163,16 +201,24 @@ fn dataset_dict<'py>(py: Python<'py>, ds: Dataset) -> PyResult<Bound<'py, PyDict
 #[pyfunction]
 fn run<'py>(py: Python<'py>, json: &str) -> PyResult<(String, Bound<'py, PyDict>)> {
     let file = case_file(py, json)?;
-    let case = file.resolve().map_err(|e| from_case_error(py, &e))?;
+    let case = resolve_checked(py, &file, Scope::ALL)?;
     let outcome = py.detach(|| {
         run_case(&case).map(|result| {
             let summary = RunSummary::new(&file, &result);
+            let bad = summary.non_finite(&result.history);
             let history = Dataset::from_rows("t_s", &result.history)
                 .map(|d| d.with_case("planing run: history", &file, &result.case));
-            (summary, history)
+            (summary, history, bad)
         })
     });
-    let (summary, history) = outcome.map_err(|e| run_error(py, e.to_string()))?;
+    let (summary, history, bad) = outcome.map_err(|e| run_error(py, e.to_string()))?;
+    // As `planing run`: non-finite results are an error, never NaN in the results.
+    if !bad.is_empty() {
+        return Err(run_error(
+            py,
+            format!("the run produced non-finite results ({})", bad.join(", ")),
+        ));
+    }
     let history = history.map_err(|e| run_error(py, e.to_string()))?;
     Ok((to_json(&summary)?, dataset_dict(py, history)?))
 }
@@ -186,8 +232,16 @@ fn rao<'py>(
     h_over_b: Vec<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let file = case_file(py, json)?;
-    // Check the case itself first, so a bad value is a CaseError naming its field.
-    file.resolve().map_err(|e| from_case_error(py, &e))?;
+    // The hull, water and speed before the grid (each point's wave is the grid's own), as
+    // `planing rao` does.
+    resolve_checked(
+        py,
+        &file,
+        Scope {
+            speed: true,
+            wave: false,
+        },
+    )?;
     if lambda_over_l.is_empty() {
         return Err(case_error(
             py,
@@ -224,7 +278,15 @@ fn calm<'py>(py: Python<'py>, json: &str, speeds: Vec<f64>) -> PyResult<Bound<'p
     // `planing calm`'s defaults: a 20 s march judged over its second half.
     let defaults = PorpoisingSettings::default();
     let duration_s = *file.numerics.duration_s.get_or_insert(defaults.duration_s);
-    let case = file.resolve().map_err(|e| from_case_error(py, &e))?;
+    // The speeds are the sweep's own: the case's [speed] is not checked (as `planing calm`).
+    let case = resolve_checked(
+        py,
+        &file,
+        Scope {
+            speed: false,
+            wave: false,
+        },
+    )?;
     if speeds.is_empty() || speeds.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
         let value = format!("{speeds:?}");
         return Err(case_error(

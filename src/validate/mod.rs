@@ -167,7 +167,7 @@ pub enum ValidateError {
 
 /// Model A or B with Fridsma's own particulars as source S1 transcribes them: the presets
 /// `fridsma-a-r1275` / `fridsma-b-r1275` (their numbers and sources are in `io::presets`),
-/// named `fridsma-a-own` / `fridsma-b-own` in the report. `None` for other letters.
+/// named as the presets in the report. `None` for other letters.
 pub fn fridsma_particulars(model: &str) -> Option<CaseFile> {
     let preset = match model {
         "A" => "fridsma-a-r1275",
@@ -175,7 +175,8 @@ pub fn fridsma_particulars(model: &str) -> Option<CaseFile> {
         _ => return None,
     };
     let mut f = presets::preset(preset).ok()?;
-    f.name = Some(format!("fridsma-{}-own", model.to_lowercase()));
+    // Named as the preset, so the report and the command line use one name.
+    f.name = Some(preset.to_owned());
     Some(f)
 }
 
