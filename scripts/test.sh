@@ -14,5 +14,6 @@ python="${PYTHON:-python3}"
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
   maturin pytest numpy xarray scipy mypy nbclient nbformat ipykernel matplotlib
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps ./python
-"$venv/bin/python" -m mypy --strict python/tests/typed_usage.py
+"$venv/bin/python" -m mypy --strict python/tests/typed_usage.py   # the API as typed by the stubs
+"$venv/bin/python" -m mypy.stubtest planing                         # the stubs against the module
 "$venv/bin/python" -m pytest -q python/tests

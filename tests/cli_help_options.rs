@@ -27,6 +27,10 @@ fn listed_options(help: &str) -> BTreeMap<String, Option<String>> {
             .take_while(|c| c.is_ascii_alphanumeric() || *c == '-')
             .collect();
         let after = &rest[name.len()..];
+        // A wrapped line of prose that starts with an option's name ("--duration, default …").
+        if !(after.is_empty() || after.starts_with([' ', '<'])) {
+            continue;
+        }
         let value = after
             .trim_start()
             .strip_prefix('<')
@@ -49,6 +53,7 @@ fn sample_value(name: &str, placeholder: &str) -> &'static str {
         (_, "FROM:TO:STEP" | "LIST|FROM:TO:STEP") => "4:4:1",
         (_, "LIST") => "80,240",
         (_, "KIND") => "captive",
+        (_, "FORMATS") => "csv,netcdf",
         (_, "N") => "30",
         (_, "FRACTION") => "0.001",
         _ => "1",

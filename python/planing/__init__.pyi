@@ -5,6 +5,7 @@ from typing import Any, Sequence
 import xarray
 
 __version__: str
+__all__: list[str]
 
 class CaseError(ValueError):
     field: str

@@ -2,6 +2,7 @@
 from typing import Any
 
 __version__: str
+__all__: list[str]
 
 def presets() -> list[str]: ...
 def preset_json(name: str) -> str: ...

@@ -104,7 +104,13 @@ pub struct CalmArgs {
     #[arg(long, value_name = "DEG", default_value_t = 0.2)]
     pub disturbance_deg: f64,
     /// Table file format(s): csv, netcdf, or both (csv,netcdf).
-    #[arg(long, value_enum, value_delimiter = ',', default_value = "csv")]
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "csv",
+        value_name = "FORMATS"
+    )]
     pub format: Vec<TableFormat>,
 }
 

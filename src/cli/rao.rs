@@ -44,7 +44,13 @@ pub struct RaoArgs {
     #[arg(long)]
     pub resume: bool,
     /// Table file format(s): csv, netcdf, or both (csv,netcdf).
-    #[arg(long, value_enum, value_delimiter = ',', default_value = "csv")]
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "csv",
+        value_name = "FORMATS"
+    )]
     pub format: Vec<TableFormat>,
 }
 

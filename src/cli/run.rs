@@ -29,7 +29,13 @@ pub struct RunArgs {
     #[arg(long)]
     pub require_steady: bool,
     /// Table file format(s): csv, netcdf, or both (csv,netcdf).
-    #[arg(long, value_enum, value_delimiter = ',', default_value = "csv")]
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "csv",
+        value_name = "FORMATS"
+    )]
     pub format: Vec<TableFormat>,
 }
 
