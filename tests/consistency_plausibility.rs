@@ -31,6 +31,9 @@ fn file(
             mass_kg: Some(cd * water.density_kg_m3 * b.powi(3)),
             displacement_m3: None,
             gyradius_m: k * l,
+            offsets: None,
+            interpolation: None,
+            bow: None,
         },
         speed: SpeedSpec {
             v_over_sqrt_l: Some(v),

@@ -5,7 +5,18 @@ from typing import Any, Sequence
 import xarray
 
 __version__: str
-__all__: list[str]
+__all__ = [
+    "Case",
+    "CaseError",
+    "RunError",
+    "RunResult",
+    "calm",
+    "preset",
+    "presets",
+    "rao",
+    "reference",
+    "run",
+]
 
 class CaseError(ValueError):
     field: str

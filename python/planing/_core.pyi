@@ -2,7 +2,19 @@
 from typing import Any
 
 __version__: str
-__all__: list[str]
+__all__ = [
+    "__version__",
+    "calm",
+    "case_from_toml",
+    "case_normalise",
+    "case_resolve",
+    "case_to_toml",
+    "preset_json",
+    "presets",
+    "rao",
+    "reference",
+    "run",
+]
 
 def presets() -> list[str]: ...
 def preset_json(name: str) -> str: ...

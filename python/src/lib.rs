@@ -65,6 +65,13 @@ fn from_case_error(py: Python<'_>, e: &CaseError) -> PyErr {
             &path.display().to_string(),
             "a readable case file",
         ),
+        CaseError::Offsets(o) => case_error(
+            py,
+            message.clone(),
+            "hull.offsets",
+            &o.to_string(),
+            "a readable offsets table (docs/case-files.md)",
+        ),
         CaseError::Parse { message: m, .. } => case_error(
             py,
             message.clone(),
