@@ -10,8 +10,8 @@
 //! ```text
 //! hull → waves → strip (sections, quadrature, integrals C_A…C_R) → dynamics (2×2 solve,
 //! friction, right-hand side) → integrate (fixed-step schemes, Dormand–Prince) → simulate
-//! (march) → equilibrium (running attitude, porpoising) → run (one case end to end;
-//! hydrostatics at rest)
+//! (march) → equilibrium (running attitude, porpoising) → stability (eigenvalues) → run (one
+//! case end to end; hydrostatics at rest)
 //! → analysis (statistics, steady state, RMSE) → studies (calm, rao, verify, validate; sweep)
 //! → io (case files, presets, CSV/JSON, plots, report)
 //! ```
@@ -37,17 +37,18 @@
 //! | [`simulate`] | time marching with divergence checks (a hull out of the water flies on) |
 //! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
+//! | [`stability`] | the linearised system there: eigenvalues, modes, stability derivatives, verdicts |
 //! | [`run`] | one case end to end: rest, running attitude, wave run, steady response, flights |
 //! | [`hydrostatics`] | the hull at rest (`planing hull`): volume, LCB, attitude, wetted lengths, lines |
 //! | [`analysis`] | extrema, statistics, steady-state detection, phase, RMSE |
 //! | [`savitsky`] | Savitsky (1964) empirical calm-water prediction |
-//! | [`sweep`] | parallel runs with progress, a resumable journal, clean interruption, point status |
+//! | [`sweep`] | parallel runs with progress, a resumable journal, clean interruption, point status; design sweeps over case-file keys, shards, Slurm job arrays |
 //! | [`plausibility`] | the case against the ranges of real planing craft; unit slips named |
 //! | [`diagnostics`] | warnings for numerics or regimes that cannot work; steadiness required |
 //! | [`calm`] | calm-water speed sweeps: model beside Savitsky, porpoising |
 //! | [`rao`] | regular-wave sweeps over λ/L and H/B |
 //! | [`verify`] | convergence over sections, time step and integrator; sectional distributions |
-//! | [`validate`] | the validation report against Fridsma, Zarnick and Savitsky |
+//! | [`validate`] | the validation report against Fridsma, Zarnick and Savitsky; the fidelity study over model option sets |
 //! | [`reference`](mod@reference) | embedded reference data with provenance |
 //! | [`io`] | case files, presets, output files (one labelled `Dataset` behind netCDF and Python), plots |
 
@@ -69,6 +70,7 @@ pub mod roots;
 pub mod run;
 pub mod savitsky;
 pub mod simulate;
+pub mod stability;
 pub mod strip;
 pub mod sweep;
 pub mod units;

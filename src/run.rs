@@ -21,11 +21,15 @@ use crate::dynamics::{DEPTH, DEPTH_RATE, Evaluation, PITCH, PITCH_RATE, PlaningM
 use crate::envelope::{Envelope, OutOfEnvelope};
 use crate::equilibrium::{
     Attitude, EquilibriumError, PorpoisingReport, PorpoisingSettings, SteadyAttitude, Verdict,
-    running_attitude, steady_attitude,
+    steady_attitude,
 };
 use crate::io::case::Case;
 use crate::model::ModelOptions;
 use crate::simulate::{MarchError, MarchStats, march_with};
+use crate::stability::{
+    EigenVerdict, Linearisation, LinearisationError, StabilityError, StabilityOutcome,
+    running_condition,
+};
 use crate::waves::Wave;
 use serde::Serialize;
 use std::ops::ControlFlow;
@@ -36,6 +40,8 @@ use std::time::Instant;
 pub enum RunError {
     #[error("steady running attitude: {0}")]
     Equilibrium(#[from] EquilibriumError),
+    #[error("stability of the running attitude: {0}")]
+    Linearisation(#[from] LinearisationError),
     #[error("hull at rest: {0}")]
     Rest(EquilibriumError),
     #[error(transparent)]
@@ -70,9 +76,25 @@ pub struct EquilibriumReport {
     /// Hull at rest: depth of G (m) and trim (deg).
     pub rest_depth_m: f64,
     pub rest_trim_deg: f64,
-    /// Calm-march verdict: true only when the calm run settles (`verdict` says why not).
+    /// The deciding verdict: true only when the attitude is stable (`verdict` says why not).
     pub stable: bool,
+    /// The deciding verdict in the march's terms: the march's own under `stability = "march"`,
+    /// the eigenvalues' (stable → settles, porpoising → porpoises, divergent → diverged) under
+    /// `eigen` and `both`.
     pub verdict: Verdict,
+    /// How stability was judged (`[numerics] stability`).
+    pub stability_method: crate::stability::Method,
+    /// The eigenvalues' verdict (eigen and both): stable, porpoising or divergent.
+    pub eigen_verdict: Option<EigenVerdict>,
+    /// Frequency of the growing oscillation when the eigenvalues say porpoising (Hz).
+    pub porpoising_frequency_hz: Option<f64>,
+    /// The march's own verdict when it ran (march; eigen when the eigenvalues say unstable;
+    /// both).
+    pub march_verdict: Option<Verdict>,
+    /// Both: whether the eigenvalues at the march's starting root and the march agree.
+    pub verdicts_agree: Option<bool>,
+    /// The linearisation: Jacobian, eigenvalues, modes, stability derivatives (eigen, both).
+    pub linearisation: Option<Linearisation>,
     pub pitch_double_amplitude_deg: f64,
     pub heave_double_amplitude_m: f64,
     pub oscillation_period_s: Option<f64>,
@@ -157,29 +179,34 @@ pub fn rest_attitude(case: &Case) -> Result<SteadyAttitude, EquilibriumError> {
 /// (the calm march with the default [`PorpoisingSettings`]).
 pub fn calm_condition(case: &Case) -> Result<CalmCondition, RunError> {
     let rest = rest_attitude(case).map_err(RunError::Rest)?;
-    Ok(calm_condition_from_rest(
-        case,
-        &rest.attitude,
-        &PorpoisingSettings::default(),
-    )?)
+    calm_condition_from_rest(case, &rest.attitude, &PorpoisingSettings::default()).map_err(|e| {
+        match e {
+            StabilityError::Equilibrium(e) => RunError::Equilibrium(e),
+            StabilityError::Linearisation(e) => RunError::Linearisation(e),
+        }
+    })
 }
 
 /// The calm running condition of `case` against the hull's attitude floating at rest `rest`,
-/// its stability judged by a calm march with `settings`: the one place the report's numbers are
-/// formed, for `run` and for the calm sweep (`calm::calm_row`) alike.
+/// its stability judged as the case says (`[numerics] stability`; the march, when it runs, with
+/// `settings`): the one place the report's numbers are formed, for `run` and for the calm sweep
+/// (`calm::calm_row`) alike.
 pub fn calm_condition_from_rest(
     case: &Case,
     rest: &Attitude,
     settings: &PorpoisingSettings,
-) -> Result<CalmCondition, EquilibriumError> {
+) -> Result<CalmCondition, StabilityError> {
     let model = model_of(case);
-    // The equilibrium the calm run settles on (equilibrium::running_attitude).
-    let ra = running_attitude(
+    // The equilibrium the calm run settles on (equilibrium::running_attitude), judged by
+    // stability::running_condition.
+    let rc = running_condition(
         &model,
         case.numerics.integrator,
         case.numerics.dt_s,
         settings,
+        case.numerics.stability,
     )?;
+    let (ra, so): (_, StabilityOutcome) = (rc.running, rc.stability);
     let (eq, stab) = (ra.steady, ra.porpoising);
     let weight = model.weight_n();
     let e = &eq.evaluation;
@@ -209,6 +236,15 @@ pub fn calm_condition_from_rest(
         settled_depth_m: stab.mean_depth_m,
         first_root_trim_deg: ra.moved_from.map(|(t, _)| t.to_degrees()),
         first_root_wetted_keel_m: ra.moved_from.map(|(_, wk)| wk),
+        stability_method: so.method,
+        eigen_verdict: so.eigen_verdict(),
+        porpoising_frequency_hz: so.linear.and_then(|l| l.porpoising_frequency_hz),
+        march_verdict: match so.method {
+            crate::stability::Method::March => Some(stab.verdict),
+            _ => so.march_verdict,
+        },
+        verdicts_agree: so.verdicts_agree,
+        linearisation: so.linear,
     };
     Ok((eq, report, stab))
 }

@@ -4,12 +4,17 @@
 pub mod calm;
 pub mod case_args;
 pub mod converge;
+pub mod fidelity;
 pub mod format;
 pub mod hull;
+pub mod merge;
 pub mod rao;
 pub mod run;
 pub mod sections;
+pub mod shard_args;
+pub mod stability;
 pub mod study_args;
+pub mod sweep;
 pub mod validate;
 
 use clap::{Parser, Subcommand};
@@ -30,18 +35,33 @@ pub enum Command {
     /// Calm-water speed sweep: steady trim, CG rise and R_T/Δ beside Savitsky (1964), and
     /// whether the calm run porpoises; writes calm.csv, plots and summary.json.
     Calm(calm::CalmArgs),
+    /// Linear stability over speed (and LCG): eigenvalues, modes and verdicts at the calm
+    /// running attitude; writes stability.csv, root-locus and porpoising-boundary plots and
+    /// summary.json.
+    Stability(stability::StabilityArgs),
     /// Run a case over a grid of regular waves (λ/L, H/B); writes rao.csv and the seed's
     /// Figs 16–19 plot with Fridsma's and Zarnick's points.
     Rao(rao::RaoArgs),
     /// The validation report: calm water and regular waves for models A, B, J, M against
     /// Fridsma (1969), Zarnick (1978) and Savitsky (1964); writes report.html.
     Validate(validate::ValidateArgs),
+    /// The fidelity study: the validation cases (A, B, both particulars) over a grid of model
+    /// option sets, ranked by a rule fixed before any run; writes errors.csv, ranking.csv,
+    /// ranking.md and ranking.svg/.png.
+    Fidelity(fidelity::FidelityArgs),
     /// Convergence over integrators × sections × time steps against the finest run (seed
     /// Figs 5, 6, 10–12, Table 2); writes converge.csv, table2.md, converge_summary.json, plots.
     Converge(converge::ConvergeArgs),
     /// Sectional forces and added mass along the length at one instant (seed Figs 1, 9), the
     /// integrals C_A…C_R, and force convergence over sections (Figs 7–8).
     Sections(sections::SectionsArgs),
+    /// Design sweep: vary any case-file keys (lists, ranges or a CSV of cases), run the calm or
+    /// regular-wave study for every case; writes sweep.csv, sweep.json and a plot. Runs whole,
+    /// as one shard (--shard I/N), or as a Slurm job array (--slurm, --submit).
+    Sweep(Box<sweep::SweepArgs>),
+    /// Join the shards of a `sweep`, `calm` or `rao` run with --shard into the files the
+    /// unsharded run writes.
+    Merge(merge::MergeArgs),
     /// The hull at rest and its lines: displaced volume, LCB, floating attitude and draft,
     /// wetted keel and chine lengths and wetted area in hull.json; profile, half-breadth and
     /// body plan in lines.svg and lines.png.

@@ -7,6 +7,7 @@ use crate::hull::{HullLines, Interpolation, OffsetsError, PrismaticHull, read_of
 use crate::integrate::{AdaptiveSettings, Scheme};
 use crate::model::{AddedMassCoefficient, ModelOptions};
 use crate::simulate::Stepping;
+use crate::stability::Method as StabilityMethod;
 use crate::strip::QuadratureChoice;
 use crate::strip::gauss_legendre::MAX_NODES;
 use crate::units;
@@ -217,6 +218,9 @@ fn is_default_rtol(v: &f64) -> bool {
 fn is_default_atol(v: &f64) -> bool {
     *v == DEFAULT_ATOL
 }
+fn is_default_stability(m: &StabilityMethod) -> bool {
+    *m == StabilityMethod::default()
+}
 /// Longest period (encounter cycles) of a steady n-periodic wave response, by default.
 pub const DEFAULT_STEADY_MAX_PERIOD: usize = 4;
 fn is_default_max_period(v: &usize) -> bool {
@@ -263,6 +267,10 @@ pub struct NumericsSpec {
     /// Absolute tolerance of `dopri` per state component (m, rad, m/s, rad/s), > 0.
     #[serde(skip_serializing_if = "is_default_atol")]
     pub atol: f64,
+    /// How the calm running attitude's stability is judged: `"eigen"` (default: eigenvalues of
+    /// the linearised system), `"march"` (the time-domain porpoising march) or `"both"`.
+    #[serde(skip_serializing_if = "is_default_stability")]
+    pub stability: StabilityMethod,
 }
 
 impl Default for NumericsSpec {
@@ -281,6 +289,7 @@ impl Default for NumericsSpec {
             nodes_per_piece: DEFAULT_NODES_PER_PIECE,
             rtol: DEFAULT_RTOL,
             atol: DEFAULT_ATOL,
+            stability: StabilityMethod::default(),
         }
     }
 }
@@ -329,6 +338,8 @@ pub struct Numerics {
     pub nodes_per_piece: usize,
     /// Settings of the adaptive integrator (used when `integrator` is `dopri`).
     pub adaptive: AdaptiveSettings,
+    /// How the calm running attitude's stability is judged.
+    pub stability: StabilityMethod,
 }
 
 /// Largest step the adaptive integrator may take (s): a tenth of a second keeps several steps
@@ -783,6 +794,7 @@ impl CaseFile {
             quadrature,
             nodes_per_piece: n.nodes_per_piece,
             adaptive,
+            stability: n.stability,
         })
     }
 
@@ -797,6 +809,16 @@ impl CaseFile {
         )?;
         non_negative("model.buoyancy_factor", m.buoyancy_factor)?;
         non_negative("model.roughness_allowance", m.roughness_allowance)?;
+        if let Some(k) = m.wetting_factor {
+            let (lo, hi) = ModelOptions::WETTING_FACTOR_RANGE;
+            if !(k.is_finite() && (lo..=hi).contains(&k)) {
+                return Err(CaseError::invalid(
+                    "model.wetting_factor",
+                    k,
+                    format!("{lo} to {hi} (1 is von Kármán, π/2 ≈ 1.571 Wagner)"),
+                ));
+            }
+        }
         Ok(())
     }
 }
