@@ -1,10 +1,11 @@
 //! `planing rao`: a case over a grid of regular waves; rao.csv and the seed's Figs 16–19 plot.
 
 use super::case_args::{CaseArgs, CaseSource, resolve_checked};
+use super::format::{Table, TableFormat, write_table};
 use super::shard_args;
 use anyhow::Result;
 use clap::Args;
-use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::output::{create_dir, write_json};
 use planing::io::plot::Figure as _;
 use planing::plausibility::Scope;
 use planing::rao::grid::parse_list;
@@ -47,6 +48,15 @@ pub struct RaoArgs {
     /// Reuse the finished runs recorded in <out>/rao.journal.jsonl.
     #[arg(long)]
     pub resume: bool,
+    /// Table file format(s): csv, netcdf, or both (csv,netcdf).
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "csv",
+        value_name = "FORMATS"
+    )]
+    pub format: Vec<TableFormat>,
     /// Run only shard I of N of the grid (point k with k mod N = I, H/B outer) into
     /// DIR/shards/I-of-N; it resumes from its own journal. `planing merge DIR` joins the shards.
     #[arg(long, value_name = "I/N")]
@@ -110,7 +120,18 @@ pub fn run(args: &RaoArgs) -> Result<()> {
         Err(RaoError::Case(e)) => return Err(e.into()),
         other => other?,
     };
-    write_csv(&out.join("rao.csv"), &sweep.rows)?;
+    let tables = write_table(
+        &out,
+        &args.format,
+        &Table {
+            stem: "rao",
+            dim: "point",
+            title: "planing rao: regular-wave responses",
+            file: &study.file,
+            case: &sweep.case,
+            rows: &sweep.rows,
+        },
+    )?;
     write_plot(&sweep, &out)?;
     let (failed, unsteady) = (sweep.failed(), sweep.unsteady());
     // The counts, and which points failed or are unsteady and why (no wall time, so a resumed
@@ -141,8 +162,9 @@ pub fn run(args: &RaoArgs) -> Result<()> {
     )?;
     print_table(&sweep);
     println!(
-        "wrote {} (rao.csv, rao_summary.json, rao.svg, rao.png) in {:.1} s",
+        "wrote {} ({}, rao_summary.json, rao.svg, rao.png) in {:.1} s",
         out.display(),
+        tables.join(", "),
         clock.elapsed().as_secs_f64()
     );
     println!(

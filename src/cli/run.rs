@@ -1,11 +1,12 @@
 //! `planing run`: one case, written to history.csv and summary.json.
 
 use super::case_args::{CaseArgs, resolve_checked};
+use super::format::{Table, TableFormat, write_table};
 use anyhow::Result;
 use clap::Args;
 use planing::diagnostics::{check_case, require_steady};
 use planing::io::case::CaseError;
-use planing::io::output::{create_dir, write_csv, write_json};
+use planing::io::output::{create_dir, write_json};
 use planing::io::plot::Figure as _;
 use planing::io::summary::RunSummary;
 use planing::plausibility::Scope;
@@ -27,6 +28,15 @@ pub struct RunArgs {
     /// equilibrium with its limit cycle.
     #[arg(long)]
     pub require_steady: bool,
+    /// Table file format(s): csv, netcdf, or both (csv,netcdf).
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "csv",
+        value_name = "FORMATS"
+    )]
+    pub format: Vec<TableFormat>,
 }
 
 pub fn run(args: &RunArgs) -> Result<()> {
@@ -55,12 +65,25 @@ pub fn run(args: &RunArgs) -> Result<()> {
     create_dir(&out)?;
     // The two files are written side by side: each is flushed to disk before its rename, and
     // the two flushes overlap instead of queueing (most of the output's time).
-    let (history, json) = std::thread::scope(|s| {
-        let h = s.spawn(|| write_csv(&out.join("history.csv"), &result.history));
+    let (tables, json) = std::thread::scope(|s| {
+        let h = s.spawn(|| {
+            write_table(
+                &out,
+                &args.format,
+                &Table {
+                    stem: "history",
+                    dim: "t_s",
+                    title: "planing run: history",
+                    file: &file,
+                    case: &result.case,
+                    rows: &result.history,
+                },
+            )
+        });
         let j = write_json(&out.join("summary.json"), &summary);
         (h.join().expect("the history writer does not panic"), j)
     });
-    history?;
+    let tables = tables?;
     json?;
     history_figure(&result).write_svg_and_png(&out.join("run"))?;
     // The case's own warnings were printed before the run; the rest come from the run.
@@ -69,8 +92,9 @@ pub fn run(args: &RunArgs) -> Result<()> {
     }
     print_summary(&summary);
     println!(
-        "wrote {} (history.csv, summary.json, run.svg, run.png: the time history with the steady window marked)",
-        out.display()
+        "wrote {} ({}, summary.json, run.svg, run.png: the time history with the steady window marked)",
+        out.display(),
+        tables.join(", ")
     );
     Ok(())
 }

@@ -1,9 +1,12 @@
 //! Input and output: case files ([`case`]), presets ([`presets`]), result files ([`output`],
-//! [`summary`]), plots ([`plot`]), atomic writes ([`atomic`]) and the irregular seaways of
-//! case files with their spectrum tables and elevation records ([`seaway`]).
+//! [`summary`]; the labelled container [`dataset`] and its [`netcdf`] writer), plots ([`plot`]),
+//! atomic writes ([`atomic`]) and the irregular seaways of case files with their spectrum tables
+//! and elevation records ([`seaway`]).
 
 pub mod atomic;
 pub mod case;
+pub mod dataset;
+pub mod netcdf;
 pub mod output;
 pub mod plot;
 pub mod presets;
