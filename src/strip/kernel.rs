@@ -525,11 +525,13 @@ fn series_fields(
                 }
             }
         }
+        // Fused multiply–adds (one rounding each, the same bits on every path; see
+        // `simd.rs`): half the instructions of a multiply and an add.
         if let Some(c1) = terms.next() {
             for h in 0..2 {
                 for (a, &c) in acc[h].iter_mut().zip(c1) {
                     for l in 0..LANES {
-                        a[l] += c * u[h][l];
+                        a[l] = c.mul_add(u[h][l], a[l]);
                     }
                 }
             }
@@ -538,10 +540,11 @@ fn series_fields(
         let pairs = if j0 + LANES < n_pad { 2 } else { 1 };
         for cm in terms {
             for h in 0..pairs {
-                let t_next: V = std::array::from_fn(|l| two_u[h][l] * t_cur[h][l] - t_prev[h][l]);
+                let t_next: V =
+                    std::array::from_fn(|l| two_u[h][l].mul_add(t_cur[h][l], -t_prev[h][l]));
                 for (a, &c) in acc[h].iter_mut().zip(cm) {
                     for l in 0..LANES {
-                        a[l] += c * t_next[l];
+                        a[l] = c.mul_add(t_next[l], a[l]);
                     }
                 }
                 (t_prev[h], t_cur[h]) = (t_cur[h], t_next);

@@ -1,7 +1,10 @@
 //! Which instruction set runs the uniform-strip kernel (`kernel.rs`): the same code compiled
 //! for the baseline target (SSE2 on x86-64), for AVX2 and for AVX-512F, the widest the CPU has
-//! chosen once per process. The kernel uses no fused multiply–add and sums lanes in a fixed
-//! order, so all three give the same bits; the choice changes speed only. The environment
+//! chosen once per process. The section formulas use no fused multiply–add and sum lanes in a
+//! fixed order; the irregular sea's Chebyshev series (`waves::chebyshev`, `series_fields`) use
+//! `f64::mul_add`, one rounding on every path (the FMA instruction on AVX2+FMA and AVX-512F,
+//! the library's `fma` on the baseline); so all three give the same bits and the choice
+//! changes speed only. The environment
 //! variable `PLANING_SIMD` (`portable`, `avx2`, `avx512`) narrows the choice, for measuring
 //! each path (benches/README.md); a path the CPU lacks is never taken.
 
@@ -17,7 +20,7 @@ use std::sync::OnceLock;
 pub enum SimdPath {
     /// The baseline target's (SSE2 on x86-64; whatever the target has elsewhere).
     Portable,
-    /// AVX2, 256-bit vectors.
+    /// AVX2 with FMA, 256-bit vectors.
     Avx2,
     /// AVX-512F, 512-bit vectors.
     Avx512,
@@ -38,10 +41,13 @@ impl SimdPath {
 fn widest() -> SimdPath {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx512f") {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("fma")
+        {
             return SimdPath::Avx512;
         }
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
             return SimdPath::Avx2;
         }
     }
@@ -82,10 +88,10 @@ fn integrate_on<const ALL: bool>(
 ) -> ForceIntegrals {
     match p {
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: only chosen when the CPU reports AVX-512F (`widest`).
+        // SAFETY: only chosen when the CPU reports AVX-512F and FMA (`widest`).
         SimdPath::Avx512 => unsafe { integrate_avx512::<ALL>(inst, hull, strips) },
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: only chosen when the CPU reports AVX2 (`widest`).
+        // SAFETY: only chosen when the CPU reports AVX2 and FMA (`widest`).
         SimdPath::Avx2 => unsafe { integrate_avx2::<ALL>(inst, hull, strips) },
         _ => body::<ALL>(inst, hull, strips),
     }
@@ -107,7 +113,10 @@ macro_rules! body_with_target_feature {
     )*};
 }
 
-body_with_target_feature!(integrate_avx512 = "avx512f", integrate_avx2 = "avx2");
+body_with_target_feature!(
+    integrate_avx512 = "avx512f,fma",
+    integrate_avx2 = "avx2,fma"
+);
 
 #[cfg(test)]
 mod tests {

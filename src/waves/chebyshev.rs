@@ -184,11 +184,40 @@ impl SeaExpansion {
         for (n, lane) in lanes.chunks_exact_mut(SUMMED * BLOCK).enumerate() {
             let row = &self.bessel[n * np..(n + 1) * np];
             let v = if n % 2 == 0 { even } else { odd };
+            // Fixed-size blocks, so that the loop over the fields is unrolled and the
+            // accumulators stay in registers (with slices of unknown length they went through
+            // memory each block: a load–add–store chain per field). Two blocks at a time, each
+            // into its own accumulators, so that 2 × SUMMED multiply–add chains run side by
+            // side instead of SUMMED (each waits on the previous block's result otherwise); a
+            // last odd block goes to the first half, and the halves are added at the end.
+            let mut pair = [[0.0; BLOCK]; 2 * SUMMED];
+            let rows = row.chunks_exact(2 * BLOCK);
+            let (r_odd, rows) = (rows.remainder(), rows);
+            let products = v.chunks_exact(2 * SUMMED * BLOCK);
+            let (x_odd, products) = (products.remainder(), products);
+            for (r, x) in rows.zip(products) {
+                let r: &[f64; 2 * BLOCK] = r.try_into().expect("two blocks");
+                let x: &[f64; 2 * SUMMED * BLOCK] = x.try_into().expect("two blocks");
+                for (f, a) in pair.iter_mut().enumerate() {
+                    let h = f / SUMMED;
+                    let rh: &[f64; BLOCK] =
+                        r[h * BLOCK..(h + 1) * BLOCK].try_into().expect("block");
+                    let xf: &[f64; BLOCK] =
+                        x[f * BLOCK..(f + 1) * BLOCK].try_into().expect("block");
+                    multiply_add(a, rh, xf);
+                }
+            }
+            if let Ok(r) = <&[f64; BLOCK]>::try_from(r_odd) {
+                for (f, a) in pair[..SUMMED].iter_mut().enumerate() {
+                    let xf: &[f64; BLOCK] =
+                        x_odd[f * BLOCK..(f + 1) * BLOCK].try_into().expect("block");
+                    multiply_add(a, r, xf);
+                }
+            }
             let mut acc = [[0.0; BLOCK]; SUMMED];
-            for (r, x) in row.chunks_exact(BLOCK).zip(v.chunks_exact(SUMMED * BLOCK)) {
-                let r: &[f64; BLOCK] = r.try_into().expect("block");
-                for (a, xf) in acc.iter_mut().zip(x.chunks_exact(BLOCK)) {
-                    multiply_add(a, r, xf.try_into().expect("block"));
+            for (f, a) in acc.iter_mut().enumerate() {
+                for l in 0..BLOCK {
+                    a[l] = pair[f][l] + pair[SUMMED + f][l];
                 }
             }
             for (dst, a) in lane.chunks_exact_mut(BLOCK).zip(&acc) {
@@ -217,11 +246,13 @@ impl SeaExpansion {
     }
 }
 
-/// `a += r x`, lane by lane (one vector multiply and add).
+/// `a += r x`, lane by lane, fused (one rounding: a vector FMA where the caller is compiled
+/// with it, as the kernel's AVX2 and AVX-512 paths are, and the library's `fma` elsewhere, so
+/// every path gives the same bits).
 #[inline(always)]
 fn multiply_add(a: &mut [f64; BLOCK], r: &[f64; BLOCK], x: &[f64; BLOCK]) {
     for l in 0..BLOCK {
-        a[l] += r[l] * x[l];
+        a[l] = r[l].mul_add(x[l], a[l]);
     }
 }
 
