@@ -494,8 +494,8 @@ fn series_fields(
     buf.clear();
     buf.resize(N_FIELDS * n_pad, 0.0);
     let inv_half = 1.0 / series.half_width_m;
-    // Two chunks at a time (the recurrence's multiply and subtract are a dependency chain; two
-    // independent chains keep the FP ports busy). The padding repeats the last station.
+    // Two chunks at a time (`chebyshev_chunks`), a last odd chunk alone; the padding repeats
+    // the last station.
     let station_u = |j: usize| -> f64 {
         let j = j.min(n - 1);
         let below = match lines {
@@ -505,62 +505,82 @@ fn series_fields(
         // u = (x' cosθ + (VCG − z_k) sinθ − x_c)/H.
         ((xs[j] * ct + below * st) - series.centre_m) * inv_half
     };
-    for j0 in (0..n_pad).step_by(2 * LANES) {
+    let coeffs = &coeffs[..nt * FIELDS];
+    let mut store = |j0: usize, acc: &[[V; FIELDS]]| {
+        for (h, acc) in acc.iter().enumerate() {
+            let j = j0 + h * LANES;
+            for (f, a) in acc.iter().enumerate() {
+                buf[f * n_pad + j..f * n_pad + j + LANES].copy_from_slice(a);
+            }
+        }
+    };
+    let paired = n_pad / (2 * LANES) * (2 * LANES);
+    for j0 in (0..paired).step_by(2 * LANES) {
         let u: [V; 2] = [
             std::array::from_fn(|l| station_u(j0 + l)),
             std::array::from_fn(|l| station_u(j0 + LANES + l)),
         ];
-        // Σ_n C_{f,n} T_n(u) with T_{n+1} = 2u T_n − T_{n−1} (coefficients n-major).
-        let mut acc = [[[0.0; LANES]; FIELDS]; 2];
-        let two_u: [V; 2] = [
-            std::array::from_fn(|l| u[0][l] + u[0][l]),
-            std::array::from_fn(|l| u[1][l] + u[1][l]),
-        ];
-        let (mut t_prev, mut t_cur) = ([[1.0; LANES]; 2], u);
-        let mut terms = coeffs[..nt * FIELDS].chunks_exact(FIELDS);
-        if let Some(c0) = terms.next() {
-            for acc in &mut acc {
-                for (a, &c) in acc.iter_mut().zip(c0) {
-                    *a = [c; LANES];
-                }
+        store(j0, &chebyshev_chunks(coeffs, u));
+    }
+    if paired < n_pad {
+        let u: [V; 1] = [std::array::from_fn(|l| station_u(paired + l))];
+        store(paired, &chebyshev_chunks(coeffs, u));
+    }
+    apply_ramp(buf, n_pad, inst.ramp);
+    true
+}
+
+/// `Σ_n C_{f,n} T_n(u)` for the [`FIELDS`] series at `P` chunks of stations (coefficients
+/// n-major in `coeffs`), by `T_{n+1} = 2u T_n − T_{n−1}`; `P` chunks at a time because the
+/// recurrence's multiply–add is a dependency chain, and independent chains keep the FP ports
+/// busy. Fused multiply–adds (one rounding each, the same bits on every path; see `simd.rs`):
+/// half the instructions of a multiply and an add.
+#[inline(always)]
+fn chebyshev_chunks<const P: usize>(
+    coeffs: &[f64],
+    u: [V; P],
+) -> [[V; crate::waves::chebyshev::FIELDS]; P] {
+    use crate::waves::chebyshev::FIELDS;
+    let mut acc = [[[0.0; LANES]; FIELDS]; P];
+    let mut two_u = [[0.0; LANES]; P];
+    for h in 0..P {
+        for l in 0..LANES {
+            two_u[h][l] = u[h][l] + u[h][l];
+        }
+    }
+    let (mut t_prev, mut t_cur) = ([[1.0; LANES]; P], u);
+    let mut terms = coeffs.chunks_exact(FIELDS);
+    if let Some(c0) = terms.next() {
+        for acc in &mut acc {
+            for (a, &c) in acc.iter_mut().zip(c0) {
+                *a = [c; LANES];
             }
         }
-        // Fused multiply–adds (one rounding each, the same bits on every path; see
-        // `simd.rs`): half the instructions of a multiply and an add.
-        if let Some(c1) = terms.next() {
-            for h in 0..2 {
-                for (a, &c) in acc[h].iter_mut().zip(c1) {
-                    for l in 0..LANES {
-                        a[l] = c.mul_add(u[h][l], a[l]);
-                    }
-                }
-            }
-        }
-        // A last pair holding one chunk evaluates that chunk only.
-        let pairs = if j0 + LANES < n_pad { 2 } else { 1 };
-        for cm in terms {
-            for h in 0..pairs {
-                let t_next: V =
-                    std::array::from_fn(|l| two_u[h][l].mul_add(t_cur[h][l], -t_prev[h][l]));
-                for (a, &c) in acc[h].iter_mut().zip(cm) {
-                    for l in 0..LANES {
-                        a[l] = c.mul_add(t_next[l], a[l]);
-                    }
-                }
-                (t_prev[h], t_cur[h]) = (t_cur[h], t_next);
-            }
-        }
-        for (h, acc) in acc.iter().enumerate() {
-            let j = j0 + h * LANES;
-            if j < n_pad {
-                for (f, a) in acc.iter().enumerate() {
-                    buf[f * n_pad + j..f * n_pad + j + LANES].copy_from_slice(a);
+    }
+    if let Some(c1) = terms.next() {
+        for h in 0..P {
+            for (a, &c) in acc[h].iter_mut().zip(c1) {
+                for l in 0..LANES {
+                    a[l] = c.mul_add(u[h][l], a[l]);
                 }
             }
         }
     }
-    apply_ramp(buf, n_pad, inst.ramp);
-    true
+    for cm in terms {
+        for h in 0..P {
+            let mut t_next = [0.0; LANES];
+            for l in 0..LANES {
+                t_next[l] = two_u[h][l].mul_add(t_cur[h][l], -t_prev[h][l]);
+            }
+            for (a, &c) in acc[h].iter_mut().zip(cm) {
+                for l in 0..LANES {
+                    a[l] = c.mul_add(t_next[l], a[l]);
+                }
+            }
+            (t_prev[h], t_cur[h]) = (t_cur[h], t_next);
+        }
+    }
+    acc
 }
 
 /// The irregular sea summed directly at every station of a hull with lines (one `sin_cos` per
