@@ -77,14 +77,14 @@ fn eigen_and_march_verdicts_agree_over_js_calm_sweep_with_smooth_forces() {
             r.verdicts_agree,
             Some(true),
             "V/√L {}: eigen {:?}, march {:?}",
-            r.v_over_sqrt_l,
+            r.speed.v_over_sqrt_l,
             r.eigen_verdict,
             r.march_verdict
         );
         match r.eigen_verdict {
             Some(EigenVerdict::Stable) => stable += 1,
             Some(EigenVerdict::Porpoising) => porpoising += 1,
-            v => panic!("V/√L {}: {v:?}", r.v_over_sqrt_l),
+            v => panic!("V/√L {}: {v:?}", r.speed.v_over_sqrt_l),
         }
     }
     // The sweep crosses the boundary: both verdicts occur, so agreement is not vacuous.

@@ -29,6 +29,7 @@ pub use crate::equilibrium::porpoising::{
 };
 use crate::equilibrium::{Attitude, EquilibriumError};
 use crate::io::case::Case;
+use crate::io::summary::DesignResistance;
 use crate::run::{calm_condition_from_rest, rest_attitude};
 use crate::savitsky::{SavitskyInput, SavitskyResult, savitsky};
 use crate::stability::{EigenVerdict, Method as StabilityMethod};
@@ -56,12 +57,9 @@ pub enum CalmError {
 /// trim (see `savitsky_notes`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CalmRow {
-    /// Fridsma's V/√L (knots, feet).
-    pub v_over_sqrt_l: f64,
-    pub speed_m_s: f64,
-    /// Speed in knots.
-    #[serde(default)]
-    pub speed_kn: f64,
+    /// The speed (its columns in place).
+    #[serde(flatten)]
+    pub speed: SweepSpeed,
     /// C_v = U/√(gB).
     pub beam_froude: f64,
     /// `ok`, or `failed` when the model has no result at this speed (`error` says why).
@@ -146,6 +144,28 @@ pub struct CalmRow {
     pub error: String,
 }
 
+/// The speed of a calm sweep's point in the units it is swept and reported in.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepSpeed {
+    /// Fridsma's V/√L (knots, feet).
+    pub v_over_sqrt_l: f64,
+    pub speed_m_s: f64,
+    /// Speed in knots.
+    #[serde(default)]
+    pub speed_kn: f64,
+}
+
+impl SweepSpeed {
+    /// The speed of `case`.
+    pub fn of(case: &Case) -> Self {
+        SweepSpeed {
+            v_over_sqrt_l: case.v_over_sqrt_l(),
+            speed_m_s: case.speed_m_s,
+            speed_kn: crate::units::knots_from_m_s(case.speed_m_s),
+        }
+    }
+}
+
 /// Fraction of the hull length within which a wetted keel counts as reaching the bow (the
 /// wetted length is clipped at L exactly, so this only absorbs round-off).
 pub const BOW_IMMERSED_TOL: f64 = 1e-9;
@@ -154,9 +174,7 @@ impl CalmRow {
     /// A row with the speed and labels of `case` and every result empty.
     pub fn blank(case: &Case, particulars: &str) -> Self {
         CalmRow {
-            v_over_sqrt_l: case.v_over_sqrt_l(),
-            speed_m_s: case.speed_m_s,
-            speed_kn: crate::units::knots_from_m_s(case.speed_m_s),
+            speed: SweepSpeed::of(case),
             beam_froude: case.beam_froude(),
             status: PointStatus::Ok,
             trim_deg: None,
@@ -250,12 +268,12 @@ pub fn calm_row(
             row.trim_deg = Some(r.trim_deg);
             row.cg_rise_m = Some(r.cg_rise_m);
             row.cg_rise_over_beam = Some(r.cg_rise_over_beam);
-            row.resistance_over_weight = Some(r.resistance_over_weight);
-            let p_kw = crate::units::effective_power_kw(r.resistance_n, case.speed_m_s);
-            row.resistance_n = Some(r.resistance_n);
-            row.resistance_kn = Some(r.resistance_n / 1000.0);
-            row.effective_power_kw = Some(p_kw);
-            row.effective_power_hp = Some(crate::units::horsepower_from_kw(p_kw));
+            let d = DesignResistance::new(r.resistance_n, r.resistance_over_weight, case.speed_m_s);
+            row.resistance_over_weight = Some(d.resistance_over_weight);
+            row.resistance_n = Some(d.resistance_n);
+            row.resistance_kn = Some(d.resistance_kn);
+            row.effective_power_kw = Some(d.effective_power_kw);
+            row.effective_power_hp = Some(d.effective_power_hp);
             row.pressure_resistance_over_weight = Some(r.pressure_resistance_over_weight);
             row.friction_resistance_over_weight = Some(r.friction_resistance_over_weight);
             row.wetted_keel_over_beam = Some(r.wetted_keel_over_beam);
@@ -342,7 +360,7 @@ impl CalmSweep {
             .iter()
             .enumerate()
             .filter(|(_, r)| r.porpoising == Some(true))
-            .min_by(|a, b| a.1.speed_m_s.total_cmp(&b.1.speed_m_s))
+            .min_by(|a, b| a.1.speed.speed_m_s.total_cmp(&b.1.speed.speed_m_s))
             .map(|(i, _)| i)
     }
 }
@@ -373,6 +391,7 @@ pub fn sweep(
     let tag = fingerprint(&print);
     let outcomes = sweep::run(
         speeds_m_s,
+        None,
         |u| format!("calm u={u:.12e} m/s settings={tag:016x}"),
         journal,
         resume,

@@ -83,16 +83,19 @@ fn chart(
 ) -> Chart {
     let pts = |f: fn(&CalmRow) -> Option<f64>| -> Vec<(f64, f64)> {
         rows.iter()
-            .map(|r| (r.v_over_sqrt_l, f(r).unwrap_or(f64::NAN)))
+            .map(|r| (r.speed.v_over_sqrt_l, f(r).unwrap_or(f64::NAN)))
             .collect()
     };
     let porpoising: Vec<(f64, f64)> = rows
         .iter()
         .filter(|r| r.porpoising == Some(true))
-        .filter_map(|r| (q.model)(r).map(|y| (r.v_over_sqrt_l, y)))
+        .filter_map(|r| (q.model)(r).map(|y| (r.speed.v_over_sqrt_l, y)))
         .collect();
-    let knots =
-        |r: Option<&CalmRow>| r.map_or(f64::NAN, |r| crate::units::knots_from_m_s(r.speed_m_s));
+    let knots = |r: Option<&CalmRow>| {
+        r.map_or(f64::NAN, |r| {
+            crate::units::knots_from_m_s(r.speed.speed_m_s)
+        })
+    };
     let mut c = Chart::new(
         format!(
             "{}: {} ({}), {:.1}–{:.1} kn, calm water",
@@ -114,7 +117,7 @@ fn chart(
     c = mark_failed(
         c,
         "model: failed (at 0)",
-        rows.iter().map(|r| (r.v_over_sqrt_l, r.status)),
+        rows.iter().map(|r| (r.speed.v_over_sqrt_l, r.status)),
     );
     if let Some(p) = measured.first() {
         c = c.markers(

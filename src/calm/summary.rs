@@ -4,7 +4,7 @@
 
 use super::porpoising::{PorpoisingSettings, Verdict};
 use super::speeds::SpeedRange;
-use super::{CalmRow, CalmSweep};
+use super::{CalmRow, CalmSweep, SweepSpeed};
 use crate::equilibrium::Attitude;
 use crate::io::case::{Case, CaseFile, Numerics};
 use crate::io::dataset::{Dataset, Records};
@@ -13,9 +13,9 @@ use serde::Serialize;
 /// The lowest swept speed whose calm run porpoises.
 #[derive(Clone, Debug, Serialize)]
 pub struct LowestPorpoising {
-    pub v_over_sqrt_l: f64,
-    pub speed_m_s: f64,
-    pub speed_kn: f64,
+    /// Its speed (keys in place).
+    #[serde(flatten)]
+    pub speed: SweepSpeed,
     pub verdict: Verdict,
     pub pitch_double_amplitude_deg: Option<f64>,
     pub period_s: Option<f64>,
@@ -114,8 +114,8 @@ impl CalmSummary {
             case: i.file.clone(),
             particulars: i.particulars.to_owned(),
             speed_range: i.range,
-            speeds_m_s: sweep.rows.iter().map(|r| r.speed_m_s).collect(),
-            speeds_kn: sweep.rows.iter().map(|r| r.speed_kn).collect(),
+            speeds_m_s: sweep.rows.iter().map(|r| r.speed.speed_m_s).collect(),
+            speeds_kn: sweep.rows.iter().map(|r| r.speed.speed_kn).collect(),
             resistance: Records(
                 Dataset::from_rows("v_over_sqrt_l", &sweep.rows)
                     .map(|d| d.select(&RESISTANCE_COLUMNS))
@@ -135,13 +135,13 @@ impl CalmSummary {
                 .rows
                 .iter()
                 .filter(|r| r.trim_deg.is_none())
-                .map(|r| (r.v_over_sqrt_l, r.error.clone()))
+                .map(|r| (r.speed.v_over_sqrt_l, r.error.clone()))
                 .collect(),
             savitsky_out_of_range: sweep
                 .rows
                 .iter()
                 .filter(|r| r.savitsky_in_range != Some(true))
-                .map(|r| r.v_over_sqrt_l)
+                .map(|r| r.speed.v_over_sqrt_l)
                 .collect(),
             warnings: i.warnings,
             resumed: i.resumed,
@@ -161,13 +161,11 @@ fn lowest(sweep: &CalmSweep) -> Option<LowestPorpoising> {
     let below = sweep
         .rows
         .iter()
-        .filter(|o| o.speed_m_s < r.speed_m_s)
-        .max_by(|a, b| a.speed_m_s.total_cmp(&b.speed_m_s))
-        .map(|o| o.v_over_sqrt_l);
+        .filter(|o| o.speed.speed_m_s < r.speed.speed_m_s)
+        .max_by(|a, b| a.speed.speed_m_s.total_cmp(&b.speed.speed_m_s))
+        .map(|o| o.speed.v_over_sqrt_l);
     Some(LowestPorpoising {
-        v_over_sqrt_l: r.v_over_sqrt_l,
-        speed_m_s: r.speed_m_s,
-        speed_kn: r.speed_kn,
+        speed: r.speed,
         verdict: r.verdict.unwrap_or(Verdict::Diverged),
         pitch_double_amplitude_deg: r.pitch_double_amplitude_deg,
         period_s: r.porpoising_period_s,

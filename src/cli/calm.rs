@@ -192,17 +192,20 @@ pub fn run(args: &CalmArgs) -> Result<()> {
         if r.savitsky_in_range != Some(true) && !r.savitsky_notes.is_empty() {
             eprintln!(
                 "warning: Savitsky at V/√L {:.2}: {}",
-                r.v_over_sqrt_l, r.savitsky_notes
+                r.speed.v_over_sqrt_l, r.savitsky_notes
             );
         }
         if !r.model_notes.is_empty() {
             eprintln!(
                 "warning: model at V/√L {:.2}: {}",
-                r.v_over_sqrt_l, r.model_notes
+                r.speed.v_over_sqrt_l, r.model_notes
             );
         }
         if !r.error.is_empty() {
-            eprintln!("warning: model at V/√L {:.2}: {}", r.v_over_sqrt_l, r.error);
+            eprintln!(
+                "warning: model at V/√L {:.2}: {}",
+                r.speed.v_over_sqrt_l, r.error
+            );
         }
     }
     let tables = write_table(
@@ -247,9 +250,9 @@ pub fn run(args: &CalmArgs) -> Result<()> {
     match &summary.lowest_porpoising {
         Some(l) => println!(
             "lowest porpoising speed: V/√L {:.2} ({:.3} m/s, {:.2} kn), {:?}{}{}",
-            l.v_over_sqrt_l,
-            l.speed_m_s,
-            planing::units::knots_from_m_s(l.speed_m_s),
+            l.speed.v_over_sqrt_l,
+            l.speed.speed_m_s,
+            planing::units::knots_from_m_s(l.speed.speed_m_s),
             l.verdict,
             l.pitch_double_amplitude_deg
                 .map(|d| format!(", pitch double amplitude {d:.3}°"))
@@ -305,9 +308,9 @@ fn print_table(name: &str, particulars: &str, rows: &[CalmRow]) {
     for r in rows {
         println!(
             "{:>6.2} {:>7.3} {:>6.2} {:>8} {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>5} | {}{}",
-            r.v_over_sqrt_l,
-            r.speed_m_s,
-            r.speed_kn,
+            r.speed.v_over_sqrt_l,
+            r.speed.speed_m_s,
+            r.speed.speed_kn,
             cell(r.trim_deg, 3),
             cell(r.cg_rise_over_beam, 4),
             cell(r.resistance_over_weight, 4),

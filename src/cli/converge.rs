@@ -167,6 +167,7 @@ pub fn run(args: &ConvergeArgs) -> Result<()> {
     let work = || {
         sweep::run(
             &indexed,
+            None,
             |(_, j)| j.key(&print),
             Some(&out.join("converge.journal.jsonl")),
             args.resume,

@@ -436,6 +436,7 @@ pub fn run_study(
         calm_condition(first).map_err(|e| IrregularError::Calm(e.to_string()))?;
     let outcomes = sweep::run(
         &jobs,
+        None,
         |j| {
             format!(
                 "{} {}",

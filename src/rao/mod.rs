@@ -373,9 +373,9 @@ pub fn run_studies_where(
     let most_work = |j: &&Job| {
         (j.case.numerics.duration_s / j.case.numerics.dt_s) * j.case.numerics.sections as f64
     };
-    let outcomes = sweep::run_longest_first(
+    let outcomes = sweep::run(
         &jobs,
-        &most_work,
+        Some(&most_work),
         |j| {
             format!(
                 "{} {}",

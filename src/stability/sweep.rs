@@ -191,6 +191,7 @@ pub fn sweep(
         .collect();
     let outcomes = sweep::run(
         &jobs,
+        None,
         |j| format!("{:.12e}@{:.12e}", j.speed_m_s, j.lcg_from_transom_m),
         None,
         false,

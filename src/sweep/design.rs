@@ -481,7 +481,15 @@ fn study_rows<T: StudyRow>(
     what: &str,
     study: impl Fn(&Job) -> Result<T, String> + Sync,
 ) -> Result<Vec<Vec<String>>, SweepError> {
-    let outcomes = super::run(jobs, |j| j.key.clone(), journal, resume, what, |j| study(j))?;
+    let outcomes = super::run(
+        jobs,
+        None,
+        |j| j.key.clone(),
+        journal,
+        resume,
+        what,
+        |j| study(j),
+    )?;
     Ok(jobs
         .iter()
         .zip(outcomes)

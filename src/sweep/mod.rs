@@ -125,49 +125,14 @@ pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
 /// they finish; with `resume`, runs already in the journal are taken from it and not run again
 /// (without `resume` an existing journal is started afresh). `key` identifies a job in the
 /// journal and must be unique within a sweep.
+///
+/// With `cost` (an upper bound of each job's work, for example its most time steps) the jobs
+/// start in decreasing order of it from one queue, each worker taking the next job as it
+/// finishes one: the longest possible jobs go first, so the sweep's end is not one long job on
+/// one core while the others idle (greedy longest-processing-time scheduling; Graham 1969,
+/// SIAM J. Appl. Math. 17, 416–429). The results, journal and files are the same either way:
+/// only the order in which the runs start differs.
 pub fn run<J, T, K, F>(
-    jobs: &[J],
-    key: K,
-    journal_path: Option<&Path>,
-    resume: bool,
-    what: &str,
-    f: F,
-) -> Result<Vec<Outcome<T>>, SweepError>
-where
-    J: Sync,
-    T: Serialize + DeserializeOwned + Send + Clone,
-    K: Fn(&J) -> String + Sync,
-    F: Fn(&J) -> Result<T, String> + Sync,
-{
-    run_scheduled(jobs, None, key, journal_path, resume, what, f)
-}
-
-/// [`run`], starting the jobs in decreasing order of `cost` (an upper bound of each job's work,
-/// for example its most time steps), each worker taking the next job as it finishes one: the
-/// longest possible jobs go first, so the sweep's end is not one long job on one core while the
-/// others idle (greedy longest-processing-time scheduling; Graham 1969, SIAM J. Appl. Math. 17,
-/// 416–429). The results, journal and files are the same as [`run`]'s: only the order in which
-/// the runs start differs.
-pub fn run_longest_first<J, T, K, F>(
-    jobs: &[J],
-    cost: &(dyn Fn(&J) -> f64 + Sync),
-    key: K,
-    journal_path: Option<&Path>,
-    resume: bool,
-    what: &str,
-    f: F,
-) -> Result<Vec<Outcome<T>>, SweepError>
-where
-    J: Sync,
-    T: Serialize + DeserializeOwned + Send + Clone,
-    K: Fn(&J) -> String + Sync,
-    F: Fn(&J) -> Result<T, String> + Sync,
-{
-    run_scheduled(jobs, Some(cost), key, journal_path, resume, what, f)
-}
-
-/// [`run`] and [`run_longest_first`]: with `cost`, the jobs start longest first from one queue.
-fn run_scheduled<J, T, K, F>(
     jobs: &[J],
     cost: Option<&(dyn Fn(&J) -> f64 + Sync)>,
     key: K,
@@ -333,19 +298,19 @@ mod tests {
                 Ok(j * j)
             }
         };
-        let first = run(&jobs, |j| j.to_string(), Some(&path), false, "t", f).unwrap();
+        let first = run(&jobs, None, |j| j.to_string(), Some(&path), false, "t", f).unwrap();
         assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 20);
         assert_eq!(first[3], Outcome::Done(9));
         assert_eq!(first[7], Outcome::Failed("seven fails".into()));
         // Resume: nothing left to run, same results.
-        let again = run(&jobs, |j| j.to_string(), Some(&path), true, "t", f).unwrap();
+        let again = run(&jobs, None, |j| j.to_string(), Some(&path), true, "t", f).unwrap();
         assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 20);
         assert_eq!(again, first);
         // A truncated last line (a kill mid-write) is ignored and that run repeats.
         let text = std::fs::read_to_string(&path).unwrap();
         let cut = text.trim_end().rfind('\n').unwrap() + 5;
         std::fs::write(&path, &text[..cut]).unwrap();
-        let third = run(&jobs, |j| j.to_string(), Some(&path), true, "t", f).unwrap();
+        let third = run(&jobs, None, |j| j.to_string(), Some(&path), true, "t", f).unwrap();
         assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 21);
         assert_eq!(third, first);
     }
@@ -374,14 +339,14 @@ mod tests {
             .build()
             .unwrap();
         let ordered = pool
-            .install(|| run_longest_first(&jobs, &cost, key, Some(&path), false, "t", f))
+            .install(|| run(&jobs, Some(&cost), key, Some(&path), false, "t", f))
             .unwrap();
         assert_eq!(*started.lock().unwrap(), vec![1, 3, 4, 0, 2, 5]);
-        let plain = run(&jobs, key, None, false, "t", f).unwrap();
+        let plain = run(&jobs, None, key, None, false, "t", f).unwrap();
         assert_eq!(ordered, plain);
         assert_eq!(ordered[4], Outcome::Failed("five fails".into()));
         started.lock().unwrap().clear();
-        let resumed = run_longest_first(&jobs, &cost, key, Some(&path), true, "t", f).unwrap();
+        let resumed = run(&jobs, Some(&cost), key, Some(&path), true, "t", f).unwrap();
         assert!(started.lock().unwrap().is_empty(), "nothing reruns");
         assert_eq!(resumed, ordered);
     }
@@ -391,6 +356,7 @@ mod tests {
         let jobs = [1u32, 2, 1];
         let r = run(
             &jobs,
+            None,
             |j| j.to_string(),
             None,
             false,

@@ -131,6 +131,7 @@ pub fn calm_sweep(
         .collect();
     let outcomes = sweep::run(
         &jobs,
+        None,
         |&(i, v)| format!("calm V/√L {v} {}", keys[i]),
         journal,
         resume,
