@@ -4,6 +4,7 @@
 
 use planing::dynamics::{DEPTH, PITCH, PlaningModel, State};
 use planing::equilibrium::steady_attitude;
+use planing::hull::HullLines;
 use planing::integrate::{AdaptiveSettings, Scheme};
 use planing::io::presets;
 use planing::simulate::{MarchError, march, march_adaptive};
@@ -19,8 +20,9 @@ fn model_b_in_waves(choice: QuadratureChoice) -> (PlaningModel, State) {
     let mut f = presets::preset("fridsma-b").unwrap();
     f.wave = Some(presets::regular_wave(0.111, 4.0));
     let case = f.resolve().unwrap();
-    let m = PlaningModel::with_quadrature(
+    let m = PlaningModel::of_hull(
         case.hull,
+        HullLines::Prism,
         case.water,
         case.speed_m_s,
         case.wave,

@@ -5,6 +5,7 @@
 
 use planing::dynamics::{PlaningModel, State};
 use planing::equilibrium::steady_attitude;
+use planing::hull::HullLines;
 use planing::io::case::Case;
 use planing::io::presets;
 use planing::roots::{Bracket, find_root};
@@ -31,8 +32,9 @@ fn case(name: &str) -> Case {
 
 fn model(case: &Case, wave: Wave, choice: QuadratureChoice) -> PlaningModel {
     // No ramp: the wave at full height at every instant.
-    PlaningModel::with_quadrature(
+    PlaningModel::of_hull(
         case.hull,
+        HullLines::Prism,
         case.water,
         case.speed_m_s,
         wave,

@@ -8,6 +8,7 @@
 
 use planing::dynamics::{PlaningModel, State};
 use planing::equilibrium::steady_attitude;
+use planing::hull::HullLines;
 use planing::integrate::Scheme;
 use planing::io::presets::{preset, regular_wave};
 use planing::run::model_of;
@@ -96,8 +97,9 @@ fn the_gauss_quadrature_allocates_nothing_either() {
     // The piecewise Gauss–Legendre rule locates keel entry and chine wetting per instant; it
     // must do so without a heap allocation too.
     let (uniform, y) = preset_b(200, true);
-    let model = PlaningModel::with_quadrature(
+    let model = PlaningModel::of_hull(
         uniform.hull,
+        HullLines::Prism,
         uniform.water,
         uniform.speed_m_s,
         uniform.wave,

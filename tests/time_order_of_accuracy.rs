@@ -5,6 +5,7 @@
 
 use planing::dynamics::{DEPTH, PlaningModel, State};
 use planing::equilibrium::steady_attitude;
+use planing::hull::HullLines;
 use planing::integrate::Scheme;
 use planing::io::presets;
 use planing::simulate::march;
@@ -41,8 +42,9 @@ fn heave_history(m: &PlaningModel, y0: State, dt: f64) -> Vec<f64> {
 /// histories at Δt/2^k and Δt/2^{k+1}.
 fn observed_orders(choice: QuadratureChoice) -> Vec<f64> {
     let case = presets::preset("fridsma-b").unwrap().resolve().unwrap();
-    let m = PlaningModel::with_quadrature(
+    let m = PlaningModel::of_hull(
         case.hull,
+        HullLines::Prism,
         case.water,
         case.speed_m_s,
         Wave::Calm,

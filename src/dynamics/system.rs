@@ -85,8 +85,9 @@ impl PlaningModel {
         sections: usize,
         ramp_s: f64,
     ) -> Self {
-        Self::with_quadrature(
+        Self::of_hull(
             hull,
+            HullLines::Prism,
             water,
             speed_m_s,
             wave,
@@ -96,33 +97,11 @@ impl PlaningModel {
         )
     }
 
-    /// A model with the quadrature `choice`: the seed's uniform strips or the piecewise
-    /// Gauss–Legendre rule that locates keel entry and chine wetting ([`GaussPieces`]), whose
-    /// crossing scan is set for `wave`. The hull is the prism.
-    pub fn with_quadrature(
-        hull: PrismaticHull,
-        water: Water,
-        speed_m_s: f64,
-        wave: Wave,
-        options: ModelOptions,
-        choice: QuadratureChoice,
-        ramp_s: f64,
-    ) -> Self {
-        Self::of_hull(
-            hull,
-            HullLines::Prism,
-            water,
-            speed_m_s,
-            wave,
-            options,
-            choice,
-            ramp_s,
-        )
-    }
-
     /// A model of the hull with `lines` (MODEL.md, "Hull geometry from an offsets table"): every
     /// station takes its own section; Gauss pieces also break at the lines' stations. With
-    /// [`HullLines::Prism`] the same as [`Self::with_quadrature`]. `hull.beam_m` is the transom
+    /// [`HullLines::Prism`] the prism with the quadrature `choice`: the seed's uniform strips or
+    /// the piecewise Gauss–Legendre rule that locates keel entry and chine wetting
+    /// ([`GaussPieces`]), whose crossing scan is set for `wave`. `hull.beam_m` is the transom
     /// section's beam, which Garme's transom factor uses.
     #[allow(clippy::too_many_arguments)]
     pub fn of_hull(
