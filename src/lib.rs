@@ -42,7 +42,7 @@
 //! sweep: waves integrate equilibrium run plausibility calm rao io
 //! plausibility: units waves io
 //! diagnostics: waves strip equilibrium run calm io
-//! calm: units waves equilibrium stability run savitsky sweep io
+//! calm: units waves equilibrium stability run savitsky sweep reference io
 //! rao: run sweep reference io
 //! irregular: waves model integrate run analysis savitsky sweep rao reference io
 //! verify: hull waves strip dynamics integrate simulate envelope equilibrium run analysis sweep io
@@ -58,9 +58,10 @@
 //! every stage from `stability` on takes, and `io` writes every stage's results (summaries,
 //! plots), so it uses them all; `stability` holds its own sweep (`stability::sweep`, over the
 //! calm attitudes of `calm`, through `sweep`); `calm` judges porpoising with `stability` and
-//! sets Savitsky beside the model; `sweep`'s design sweeps run `calm` and `rao` points;
-//! `diagnostics` judges `run` results and shares `calm`'s planing-speed limit; `savitsky` uses
-//! the one ITTC-57 line of `dynamics`; `reference` and `plausibility` read `io`'s case types.
+//! sets Savitsky and Fridsma's measured points (`reference`) beside the model; `sweep`'s
+//! design sweeps run `calm` and `rao` points; `diagnostics` judges `run` results and shares
+//! `calm`'s planing-speed limit; `savitsky` uses the one ITTC-57 line of `dynamics`;
+//! `reference` and `plausibility` read `io`'s case types.
 //!
 //! | module | concept |
 //! |---|---|

@@ -69,7 +69,9 @@ pub struct WavePoint {
 /// Fridsma's calm running condition at one speed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CalmPoint {
+    /// Fridsma's model letter.
     pub model: String,
+    /// Speed V/√L (knots, feet).
     pub v_over_sqrt_l: f64,
     pub deadrise_deg: f64,
     pub trim_deg: f64,
@@ -134,25 +136,10 @@ pub fn reference_data() -> Result<ReferenceData, ReferenceError> {
             })
             .collect()
     };
-    let calm = rows(&FRIDSMA_CALM)?
-        .into_iter()
-        .enumerate()
-        .map(|(i, r)| {
-            let e = &FRIDSMA_CALM;
-            Ok(CalmPoint {
-                model: text(e, i, &r, "model")?,
-                v_over_sqrt_l: field(e, i, &r, "V_over_sqrtL_kn_ft")?,
-                deadrise_deg: field(e, i, &r, "beta_deg")?,
-                trim_deg: field(e, i, &r, "trim_deg")?,
-                cg_rise_over_beam: field(e, i, &r, "cg_rise_over_b")?,
-                resistance_over_weight: field(e, i, &r, "R_over_Delta")?,
-            })
-        })
-        .collect::<Result<Vec<_>, ReferenceError>>()?;
     Ok(ReferenceData {
         fridsma_waves: waves(&FRIDSMA_WAVES, true)?,
         zarnick_waves: waves(&ZARNICK_WAVES, false)?,
-        fridsma_calm: calm,
+        fridsma_calm: fridsma_calm()?,
         sources: [&FRIDSMA_WAVES, &ZARNICK_WAVES, &FRIDSMA_CALM, &PARTICULARS]
             .iter()
             .map(|e| Provenance {
@@ -165,6 +152,29 @@ pub fn reference_data() -> Result<ReferenceData, ReferenceError> {
             }))
             .collect(),
     })
+}
+
+/// Fridsma's measured calm running condition of models A and B
+/// (`data/fridsma1969_calm_water_A_B.csv`), one point per row.
+///
+/// Errors: [`ReferenceError::Parse`] if the embedded file is malformed (never for this build's
+/// file, which the tests parse).
+pub fn fridsma_calm() -> Result<Vec<CalmPoint>, ReferenceError> {
+    let e = &FRIDSMA_CALM;
+    rows(e)?
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| {
+            Ok(CalmPoint {
+                model: text(e, i, &r, "model")?,
+                v_over_sqrt_l: field(e, i, &r, "V_over_sqrtL_kn_ft")?,
+                deadrise_deg: field(e, i, &r, "beta_deg")?,
+                trim_deg: field(e, i, &r, "trim_deg")?,
+                cg_rise_over_beam: field(e, i, &r, "cg_rise_over_b")?,
+                resistance_over_weight: field(e, i, &r, "R_over_Delta")?,
+            })
+        })
+        .collect()
 }
 
 /// The `#` lines at the top of a file, without the marker.

@@ -3,9 +3,10 @@
 //! with the case and the particulars it used.
 
 use super::CalmRow;
-use super::measured::{MeasuredPoint, SOURCE};
+use super::measured::SOURCE;
 use crate::io::case::Case;
 use crate::io::plot::{Chart, PlotError, write_charts};
+use crate::reference::CalmPoint;
 use crate::sweep::status::PointStatus;
 use std::path::{Path, PathBuf};
 
@@ -45,7 +46,7 @@ struct Quantity {
     y_label: &'static str,
     model: fn(&CalmRow) -> Option<f64>,
     savitsky: fn(&CalmRow) -> Option<f64>,
-    measured: fn(&MeasuredPoint) -> f64,
+    measured: fn(&CalmPoint) -> f64,
 }
 
 const QUANTITIES: [Quantity; 3] = [
@@ -79,7 +80,7 @@ fn chart(
     case: &Case,
     particulars: &str,
     rows: &[CalmRow],
-    measured: &[MeasuredPoint],
+    measured: &[CalmPoint],
 ) -> Chart {
     let pts = |f: fn(&CalmRow) -> Option<f64>| -> Vec<(f64, f64)> {
         rows.iter()
@@ -156,7 +157,7 @@ pub fn charts(
     case: &Case,
     particulars: &str,
     rows: &[CalmRow],
-    measured: &[MeasuredPoint],
+    measured: &[CalmPoint],
 ) -> [Chart; 3] {
     QUANTITIES
         .each_ref()
