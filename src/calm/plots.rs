@@ -3,9 +3,10 @@
 //! with the case and the particulars it used.
 
 use super::CalmRow;
-use super::measured::{MeasuredPoint, SOURCE};
+use super::measured::SOURCE;
 use crate::io::case::Case;
 use crate::io::plot::{Chart, PlotError, write_charts};
+use crate::reference::CalmPoint;
 use crate::sweep::status::PointStatus;
 use std::path::{Path, PathBuf};
 
@@ -45,7 +46,7 @@ struct Quantity {
     y_label: &'static str,
     model: fn(&CalmRow) -> Option<f64>,
     savitsky: fn(&CalmRow) -> Option<f64>,
-    measured: fn(&MeasuredPoint) -> f64,
+    measured: fn(&CalmPoint) -> f64,
 }
 
 const QUANTITIES: [Quantity; 3] = [
@@ -79,20 +80,23 @@ fn chart(
     case: &Case,
     particulars: &str,
     rows: &[CalmRow],
-    measured: &[MeasuredPoint],
+    measured: &[CalmPoint],
 ) -> Chart {
     let pts = |f: fn(&CalmRow) -> Option<f64>| -> Vec<(f64, f64)> {
         rows.iter()
-            .map(|r| (r.v_over_sqrt_l, f(r).unwrap_or(f64::NAN)))
+            .map(|r| (r.speed.v_over_sqrt_l, f(r).unwrap_or(f64::NAN)))
             .collect()
     };
     let porpoising: Vec<(f64, f64)> = rows
         .iter()
         .filter(|r| r.porpoising == Some(true))
-        .filter_map(|r| (q.model)(r).map(|y| (r.v_over_sqrt_l, y)))
+        .filter_map(|r| (q.model)(r).map(|y| (r.speed.v_over_sqrt_l, y)))
         .collect();
-    let knots =
-        |r: Option<&CalmRow>| r.map_or(f64::NAN, |r| crate::units::knots_from_m_s(r.speed_m_s));
+    let knots = |r: Option<&CalmRow>| {
+        r.map_or(f64::NAN, |r| {
+            crate::units::knots_from_m_s(r.speed.speed_m_s)
+        })
+    };
     let mut c = Chart::new(
         format!(
             "{}: {} ({}), {:.1}–{:.1} kn, calm water",
@@ -114,7 +118,7 @@ fn chart(
     c = mark_failed(
         c,
         "model: failed (at 0)",
-        rows.iter().map(|r| (r.v_over_sqrt_l, r.status)),
+        rows.iter().map(|r| (r.speed.v_over_sqrt_l, r.status)),
     );
     if let Some(p) = measured.first() {
         c = c.markers(
@@ -153,7 +157,7 @@ pub fn charts(
     case: &Case,
     particulars: &str,
     rows: &[CalmRow],
-    measured: &[MeasuredPoint],
+    measured: &[CalmPoint],
 ) -> [Chart; 3] {
     QUANTITIES
         .each_ref()
