@@ -33,7 +33,7 @@ use crate::reference::{Fridsma1971Point, fridsma_1971_for};
 use crate::run::{CalmCondition, EquilibriumReport, IrregularResponse, RunResult};
 use crate::run::{calm_condition, run_case_with};
 use crate::savitsky::brown::{SavitskyBrown, SavitskyBrownInput, savitsky_brown};
-use crate::sweep::{self, Outcome, SweepError};
+use crate::sweep::{self, Outcome};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -66,16 +66,9 @@ pub struct IrregularStudy {
     pub seeds: usize,
 }
 
-/// Why a study could not run at all (runs that fail are recorded, not errors).
-#[derive(Debug, thiserror::Error)]
-pub enum IrregularError {
-    #[error(transparent)]
-    Case(#[from] CaseError),
-    #[error(transparent)]
-    Sweep(#[from] SweepError),
-    #[error("calm running condition: {0}")]
-    Calm(String),
-}
+/// Why a study could not run at all (runs that fail are recorded, not errors): a bad case, its
+/// journal, or no calm running condition, the wave studies' one error type.
+pub use crate::rao::RaoError as IrregularError;
 
 fn invalid(field: &str, value: impl std::fmt::Display, allowed: &str) -> CaseError {
     CaseError::Invalid {

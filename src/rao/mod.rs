@@ -240,15 +240,21 @@ pub struct RaoSweep {
     pub rows: Vec<RaoRow>,
 }
 
-/// Why a sweep could not run at all (single runs that fail are rows with `stop = "failed"`).
+/// Why a wave study could not run at all: a regular-wave sweep here, an irregular-sea study
+/// ([`crate::irregular::IrregularError`] is this type). Single runs that fail are not errors:
+/// they are rows with `stop = "failed"`, or recorded failures of a sea state.
 #[derive(Debug, thiserror::Error)]
 pub enum RaoError {
     #[error(transparent)]
     Case(#[from] CaseError),
     #[error(transparent)]
     Sweep(#[from] SweepError),
+    /// A regular-wave study with no wavelength.
     #[error("study {label}: no wavelengths given")]
     Empty { label: String },
+    /// The calm running condition an irregular study's runs start from was not found.
+    #[error("calm running condition: {0}")]
+    Calm(String),
 }
 
 /// The case file of one grid point.
