@@ -68,16 +68,17 @@ fn rhs_evaluations_per_step_snapshot() {
     }
 }
 
-/// Run PCA for `warm` steps of `dt` from the oscillators' start; returns stepper, state, time.
-fn warmed_pca(warm: usize, dt: f64) -> (FixedStepper<4>, [f64; 4], f64) {
+/// Run PCA for `warm` steps of the oscillators' coarse step from their start; returns stepper,
+/// state, time and the step.
+fn warmed_pca(warm: usize) -> (FixedStepper<4>, [f64; 4], f64, f64) {
     let p = reference::two_oscillators();
-    let mut sys = p.rhs;
+    let (mut sys, dt) = (p.rhs, p.dt_coarse_s);
     let mut stepper = FixedStepper::new(Scheme::Pca);
     let mut y = p.y0;
     for n in 0..warm {
         stepper.step(&mut sys, n as f64 * dt, &mut y, dt);
     }
-    (stepper, y, warm as f64 * dt)
+    (stepper, y, warm as f64 * dt, dt)
 }
 
 /// Evaluations one step of `stepper` from `(t, y)` costs on the two oscillators.
@@ -89,10 +90,8 @@ fn step_cost(stepper: &mut FixedStepper<4>, t: f64, y: &mut [f64; 4], dt: f64) -
 
 #[test]
 fn pca_restarts_from_rk4_when_dt_changes() {
-    let p = reference::two_oscillators();
-    let mut sys = p.rhs;
-    let dt = p.dt_coarse_s;
-    let (mut stepper, mut y, t) = warmed_pca(6, dt);
+    let mut sys = reference::two_oscillators().rhs;
+    let (mut stepper, mut y, t, dt) = warmed_pca(6);
     let y_at_change = y;
     assert_eq!(
         step_cost(&mut stepper, t, &mut y, 0.5 * dt),
@@ -122,16 +121,14 @@ fn pca_restarts_from_rk4_when_dt_changes() {
 
 #[test]
 fn pca_restarts_when_the_caller_changes_the_state_or_skips_time() {
-    let p = reference::two_oscillators();
-    let mut sys = p.rhs;
-    let dt = p.dt_coarse_s;
+    let mut sys = reference::two_oscillators().rhs;
 
-    let (mut stepper, mut y, t) = warmed_pca(6, dt);
+    let (mut stepper, mut y, t, dt) = warmed_pca(6);
     y[2] += 0.1; // e.g. a velocity jump at an impact
     assert_eq!(step_cost(&mut stepper, t, &mut y, dt), 5);
     assert_eq!(stepper.history_restarts(), 1);
 
-    let (mut stepper, mut y, t) = warmed_pca(6, dt);
+    let (mut stepper, mut y, t, _) = warmed_pca(6);
     stepper.step(&mut sys, t + dt, &mut y, dt); // a gap of one step
     assert_eq!(stepper.history_restarts(), 1);
 }
@@ -140,7 +137,7 @@ fn pca_restarts_when_the_caller_changes_the_state_or_skips_time() {
 fn pca_does_not_restart_on_rounding_of_t() {
     // t = n·dt with dt = 0.05 (not exactly representable) differs from PCA's running sum
     // t + dt by rounding only; that must not count as a discontinuity.
-    let (stepper, _, _) = warmed_pca(2000, reference::two_oscillators().dt_coarse_s);
+    let (stepper, ..) = warmed_pca(2000);
     assert_eq!(stepper.history_restarts(), 0);
     assert_eq!(stepper.rhs_evaluations(), 5 + 4 + 4 + 2 * 1997);
 
@@ -157,8 +154,7 @@ fn pca_does_not_restart_on_rounding_of_t() {
 
 #[test]
 fn reset_forgets_pca_history_without_counting_a_restart() {
-    let dt = reference::two_oscillators().dt_coarse_s;
-    let (mut stepper, mut y, t) = warmed_pca(6, dt);
+    let (mut stepper, mut y, t, dt) = warmed_pca(6);
     stepper.reset();
     assert_eq!(step_cost(&mut stepper, t, &mut y, dt), 5);
     assert_eq!(stepper.history_restarts(), 0);
