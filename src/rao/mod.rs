@@ -241,7 +241,7 @@ pub struct RaoSweep {
 }
 
 /// Why a wave study could not run at all: a regular-wave sweep here, an irregular-sea study
-/// ([`crate::irregular::IrregularError`] is this type). Single runs that fail are not errors:
+/// (`irregular`'s `IrregularError` is this type). Single runs that fail are not errors:
 /// they are rows with `stop = "failed"`, or recorded failures of a sea state.
 #[derive(Debug, thiserror::Error)]
 pub enum RaoError {
