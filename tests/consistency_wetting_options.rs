@@ -12,7 +12,7 @@ use planing::model::{
     AddedMassCoefficient, AfterChineWetting, BuoyancyDirection, CrossflowSign, Immersion,
     ModelOptions, SlamForce, WettedWidth,
 };
-use planing::strip::{Quadrature, QuadratureChoice, integrate, integrate_by_node};
+use planing::strip::{Needed, Quadrature, QuadratureChoice, integrate, integrate_by_node};
 use planing::water::Water;
 use planing::waves::{RegularWave, Wave};
 
@@ -114,7 +114,7 @@ fn kernel_equals_the_node_by_node_formulas_under_every_wetting_option() {
                     let t = 0.15 * i as f64;
                     let y = [-0.03 + 0.001 * i as f64, 0.07, 0.1, -0.3];
                     let inst = m.snapshot(t, &y);
-                    let fast = integrate(&inst, &m.hull, &m.lines, &m.quadrature);
+                    let fast = integrate(&inst, &m.hull, &m.lines, &m.quadrature, Needed::All);
                     let plain = integrate_by_node(&inst, &m.hull, &m.lines, &m.quadrature);
                     if plain.c_e != 0.0 {
                         growing += 1;

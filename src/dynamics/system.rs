@@ -15,8 +15,8 @@ use crate::hull::{HullLines, PrismaticHull};
 use crate::integrate::OdeSystem;
 use crate::model::{BuoyancyDirection, ModelOptions};
 use crate::strip::{
-    ForceIntegrals, GaussPieces, Quadrature, QuadratureChoice, Snapshot, TransomCorrection,
-    integrate, integrate_for_motion,
+    ForceIntegrals, GaussPieces, Needed, Quadrature, QuadratureChoice, Snapshot, TransomCorrection,
+    integrate,
 };
 use crate::water::Water;
 use crate::waves::{Wave, ramp};
@@ -168,19 +168,23 @@ impl PlaningModel {
 
     /// Evaluate the equations of motion at `(t, y)`.
     pub fn evaluate(&self, t_s: f64, y: &State) -> Evaluation {
-        let inst = self.snapshot(t_s, y);
-        let ig = integrate(&inst, &self.hull, &self.lines, &self.quadrature);
-        self.solve(&inst, ig)
+        self.evaluate_with(t_s, y, Needed::All)
     }
 
     /// The accelerations `(z̈_G, θ̈)` at `(t, y)`, bit for bit those of [`Self::evaluate`],
-    /// without the integrals only the diagnostics use (see [`integrate_for_motion`]): what an
+    /// without the integrals only the diagnostics use (see [`Needed::Motion`]): what an
     /// integrator's stages need, at about three quarters of the cost.
     pub fn accelerations(&self, t_s: f64, y: &State) -> [f64; 2] {
-        let inst = self.snapshot(t_s, y);
-        let ig = integrate_for_motion(&inst, &self.hull, &self.lines, &self.quadrature);
-        let e = self.solve(&inst, ig);
+        let e = self.evaluate_with(t_s, y, Needed::Motion);
         [e.z_ddot_m_s2, e.theta_ddot_rad_s2]
+    }
+
+    /// The equations of motion at `(t, y)` from the integrals `needed`.
+    #[inline]
+    fn evaluate_with(&self, t_s: f64, y: &State, needed: Needed) -> Evaluation {
+        let inst = self.snapshot(t_s, y);
+        let ig = integrate(&inst, &self.hull, &self.lines, &self.quadrature, needed);
+        self.solve(&inst, ig)
     }
 
     /// Friction, the totals and the 2×2 added-mass system from the integrals `ig` at `inst`.

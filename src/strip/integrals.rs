@@ -111,38 +111,39 @@ impl ForceIntegrals {
     }
 }
 
-/// Integrate the sectional forces of `hull` over `quad` at instant `inst`. Uniform strips take
-/// the vectorised kernel (`kernel.rs`, the same formulas in structure-of-arrays form); any
-/// other rule visits its nodes one at a time through [`integrate_by_node`].
+/// Which of the integrals a caller needs (see [`integrate`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Needed {
+    /// All of them: the diagnostics' and the sectional reports'.
+    All,
+    /// Those the equations of motion need, bit for bit as [`Needed::All`] gives them: C_A,
+    /// C_D, C_N, the hydrodynamic (without the accelerations), cross-flow and buoyancy forces
+    /// and moments, the volume and the wetted area and keel length. On uniform strips the other
+    /// coefficients (C_B, C_C, C_E … C_H, C_K, C_M, C_O … C_R, which only report how f_h is
+    /// made up) are not summed and are NaN (about three quarters of the cost); other rules give
+    /// them all.
+    Motion,
+}
+
+/// Integrate the sectional forces of `hull` over `quad` at instant `inst`, the integrals
+/// `needed`. Uniform strips take the vectorised kernel (`kernel.rs`, the same formulas in
+/// structure-of-arrays form); any other rule visits its nodes one at a time through
+/// [`integrate_by_node`].
 #[inline]
 pub fn integrate(
     inst: &Snapshot,
     hull: &PrismaticHull,
     lines: &HullLines,
     quad: &Quadrature,
+    needed: Needed,
 ) -> ForceIntegrals {
-    if let Quadrature::Uniform(strips) = quad {
-        return integrate_uniform::<true>(inst, hull, strips);
+    match (quad, needed) {
+        (Quadrature::Uniform(strips), Needed::All) => integrate_uniform::<true>(inst, hull, strips),
+        (Quadrature::Uniform(strips), Needed::Motion) => {
+            integrate_uniform::<false>(inst, hull, strips)
+        }
+        _ => integrate_by_node(inst, hull, lines, quad),
     }
-    integrate_by_node(inst, hull, lines, quad)
-}
-
-/// The integrals the equations of motion need, bit for bit as [`integrate`] gives them: C_A,
-/// C_D, C_N, the hydrodynamic (without the accelerations), cross-flow and buoyancy forces and moments, the volume and
-/// the wetted area and keel length. On uniform strips the other coefficients (C_B, C_C,
-/// C_E … C_H, C_K, C_M, C_O … C_R, which only report how f_h is made up) are not summed and are
-/// NaN; other rules give them all.
-#[inline]
-pub fn integrate_for_motion(
-    inst: &Snapshot,
-    hull: &PrismaticHull,
-    lines: &HullLines,
-    quad: &Quadrature,
-) -> ForceIntegrals {
-    if let Quadrature::Uniform(strips) = quad {
-        return integrate_uniform::<false>(inst, hull, strips);
-    }
-    integrate_by_node(inst, hull, lines, quad)
 }
 
 /// The integrals node by node: [`section_forces`] at each node of `quad`, summed by

@@ -13,9 +13,7 @@ pub mod section;
 mod simd;
 pub mod transom;
 
-pub use integrals::{
-    ForceIntegrals, distribution, integrate, integrate_by_node, integrate_for_motion,
-};
+pub use integrals::{ForceIntegrals, Needed, distribution, integrate, integrate_by_node};
 pub use pieces::GaussPieces;
 pub use quadrature::{Quadrature, QuadratureChoice, UniformStrips};
 pub use section::{SectionForces, Snapshot, section_forces};

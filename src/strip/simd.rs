@@ -268,7 +268,7 @@ mod warped_tests {
     use crate::dynamics::PlaningModel;
     use crate::hull::HullLines;
     use crate::model::ModelOptions;
-    use crate::strip::{Quadrature, QuadratureChoice, integrate, integrate_by_node};
+    use crate::strip::{Needed, Quadrature, QuadratureChoice, integrate, integrate_by_node};
     use crate::water::Water;
     use crate::waves::{RegularWave, Wave};
 
@@ -315,7 +315,13 @@ mod warped_tests {
                 let t = 0.15 * i as f64;
                 let y = [-0.03 + 0.001 * i as f64, 0.07, 0.1, -0.3];
                 let inst = model.snapshot(t, &y);
-                let fast = integrate(&inst, &model.hull, &model.lines, &model.quadrature);
+                let fast = integrate(
+                    &inst,
+                    &model.hull,
+                    &model.lines,
+                    &model.quadrature,
+                    Needed::All,
+                );
                 let plain = integrate_by_node(&inst, &model.hull, &model.lines, &model.quadrature);
                 assert!(plain.wetted_keel_m > 0.0);
                 let a = serde_json::to_value(fast).unwrap();
