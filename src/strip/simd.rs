@@ -4,9 +4,9 @@
 //! fixed order; the irregular sea's Chebyshev series (`waves::chebyshev`, `series_fields`) use
 //! `f64::mul_add`, one rounding on every path (the FMA instruction on AVX2+FMA and AVX-512F,
 //! the library's `fma` on the baseline); so all three give the same bits and the choice
-//! changes speed only. The environment
-//! variable `PLANING_SIMD` (`portable`, `avx2`, `avx512`) narrows the choice, for measuring
-//! each path (benches/README.md); a path the CPU lacks is never taken.
+//! changes speed only. The environment variable `PLANING_SIMD` (`portable`, `avx2`, `avx512`)
+//! narrows the choice, for measuring each path (benches/README.md); a path the CPU lacks is
+//! never taken.
 
 use super::integrals::ForceIntegrals;
 use super::kernel::body;

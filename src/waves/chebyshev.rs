@@ -192,9 +192,9 @@ impl SeaExpansion {
             // last odd block goes to the first half, and the halves are added at the end.
             let mut pair = [[0.0; BLOCK]; 2 * SUMMED];
             let rows = row.chunks_exact(2 * BLOCK);
-            let (r_odd, rows) = (rows.remainder(), rows);
+            let r_odd = rows.remainder();
             let products = v.chunks_exact(2 * SUMMED * BLOCK);
-            let (x_odd, products) = (products.remainder(), products);
+            let x_odd = products.remainder();
             for (r, x) in rows.zip(products) {
                 let r: &[f64; 2 * BLOCK] = r.try_into().expect("two blocks");
                 let x: &[f64; 2 * SUMMED * BLOCK] = x.try_into().expect("two blocks");
