@@ -395,13 +395,11 @@ pub fn run_case_with_progress(
         let e: &Evaluation = s.evaluation;
         let y = s.state;
         let (cg_up, bow_up) = PlaningModel::upward_accelerations_g(bow_x, g, y[PITCH], e);
-        let zeta = wave
-            .at(
-                case.speed_m_s * s.t_s,
-                s.t_s,
-                crate::waves::ramp(s.t_s, ramp_s),
-            )
-            .elevation_m;
+        let zeta = wave.elevation_at(
+            case.speed_m_s * s.t_s,
+            s.t_s,
+            crate::waves::ramp(s.t_s, ramp_s),
+        );
         if let Err(e) = envelope.check_sample(s.t_s, y, cg_up, bow_up) {
             outside = Some(e);
             return ControlFlow::Break(());

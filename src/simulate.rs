@@ -74,8 +74,8 @@ pub struct MarchStats {
     pub shared_evaluations: u64,
 }
 
-/// The model as the integrator and the observer see it. The observer's (full) evaluation at a
-/// step's end is remembered with the exact bits of its time and state; a stage at exactly that
+/// The model as the integrator and the observer see it. The observer's evaluation at a
+/// step's end ([`PlaningModel::evaluate_motion`]) is remembered with the exact bits of its time and state; a stage at exactly that
 /// point (the next step's first stage) takes its accelerations from it instead of evaluating
 /// again. Every other stage takes [`PlaningModel::accelerations`], which skips the integrals
 /// only the diagnostics use and gives the same bits.
@@ -99,7 +99,7 @@ impl<'m> Shared<'m> {
     /// The evaluation the observer sees at `(t, y)`.
     fn observe(&mut self, t: f64, y: &State) -> Evaluation {
         self.observer_calls += 1;
-        let e = self.model.evaluate(t, y);
+        let e = self.model.evaluate_motion(t, y);
         self.last = Some((
             t.to_bits(),
             y.map(f64::to_bits),
@@ -126,7 +126,11 @@ impl OdeSystem<4> for Shared<'_> {
     }
 }
 
-/// One sample handed to the observer: time, state and the evaluation at that state.
+/// One sample handed to the observer: time, state and the evaluation at that state, from the
+/// integrals the motion needs ([`PlaningModel::evaluate_motion`]: accelerations, forces,
+/// friction, resistance and wetted length bit for bit those of [`PlaningModel::evaluate`];
+/// the coefficients only diagnostics use are NaN, and an observer that wants them evaluates
+/// the model itself).
 pub struct Sample<'a> {
     pub t_s: f64,
     pub state: &'a State,
@@ -254,7 +258,7 @@ pub fn march_adaptive(
     let mut stepper = AdaptiveStepper::<4>::new(*settings).map_err(adaptive_err(t0_s, y0))?;
     let mut stats = MarchStats::default();
     let mut y = y0;
-    let e0 = model.evaluate(t0_s, &y);
+    let e0 = model.evaluate_motion(t0_s, &y);
     stats.diagnostic_evaluations += 1;
     if offer(&mut observer, t0_s, &y, &e0)? {
         return Ok((y, stats));
@@ -289,7 +293,7 @@ pub fn march_adaptive(
             } else {
                 hermite(t_prev, &y_prev, &f_prev, t, &y, &f, ts)
             };
-            let e = model.evaluate(ts, &ys);
+            let e = model.evaluate_motion(ts, &ys);
             stats.diagnostic_evaluations += 1;
             let stop = offer(&mut observer, ts, &ys, &e)?;
             k += 1;
@@ -385,10 +389,10 @@ mod tests {
                 [y[2], y[3], e.z_ddot_m_s2, e.theta_ddot_rad_s2]
             };
             let mut y = y0;
-            plain.push((y, m.evaluate(0.0, &y)));
+            plain.push((y, m.evaluate_motion(0.0, &y)));
             for i in 0..steps {
                 stepper.step(&mut full, i as f64 * dt, &mut y, dt);
-                plain.push((y, m.evaluate((i + 1) as f64 * dt, &y)));
+                plain.push((y, m.evaluate_motion((i + 1) as f64 * dt, &y)));
             }
             let mut shared = Vec::new();
             let (_, stats) = march(&mut m, scheme, dt, 0.0, y0, steps, |s| {
@@ -396,10 +400,34 @@ mod tests {
                 ControlFlow::Continue(())
             })
             .unwrap();
+            // By bits: the coefficients the observer does not get are NaN in both.
+            let bits = |v: &[(State, Evaluation)]| -> Vec<String> {
+                v.iter()
+                    .map(|(y, e)| format!("{:?} {:?}", y.map(f64::to_bits), e))
+                    .collect()
+            };
             assert!(
-                plain == shared,
+                bits(&plain) == bits(&shared),
                 "{scheme}: shared march differs from the plain one"
             );
+            // What the observer gets is the full evaluation's, bit for bit, but for the
+            // diagnostics' coefficients.
+            let (y, e) = shared[steps as usize];
+            let full = m.evaluate(steps as f64 * dt, &y);
+            for (a, b) in [
+                (e.z_ddot_m_s2, full.z_ddot_m_s2),
+                (e.theta_ddot_rad_s2, full.theta_ddot_rad_s2),
+                (e.f_h_n, full.f_h_n),
+                (e.m_h_n_m, full.m_h_n_m),
+                (e.friction_n, full.friction_n),
+                (e.resistance_n, full.resistance_n),
+                (e.integrals.f_cfd_n, full.integrals.f_cfd_n),
+                (e.integrals.f_b_n, full.integrals.f_b_n),
+                (e.integrals.wetted_keel_m, full.integrals.wetted_keel_m),
+            ] {
+                assert_eq!(a.to_bits(), b.to_bits(), "{scheme}");
+            }
+            assert!(e.integrals.c_e.is_nan() && !full.integrals.c_e.is_nan());
             assert_eq!(stats.rhs_evaluations, stepper.rhs_evaluations());
             assert_eq!(
                 stats.diagnostic_evaluations + stats.shared_evaluations,

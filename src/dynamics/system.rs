@@ -175,8 +175,24 @@ impl PlaningModel {
     /// without the integrals only the diagnostics use (see [`Needed::Motion`]): what an
     /// integrator's stages need, at about three quarters of the cost.
     pub fn accelerations(&self, t_s: f64, y: &State) -> [f64; 2] {
-        let e = self.evaluate_with(t_s, y, Needed::Motion);
+        let e = self.evaluate_motion(t_s, y);
         [e.z_ddot_m_s2, e.theta_ddot_rad_s2]
+    }
+
+    /// The right-hand sides `(R_z, R_θ)` of the 2×2 system at `(t, y)` (N, N m), bit for bit
+    /// those of [`Self::evaluate`], from the integrals the motion needs ([`Needed::Motion`]):
+    /// what the calm root finds balance, at the cost of [`Self::accelerations`].
+    pub fn residuals(&self, t_s: f64, y: &State) -> [f64; 2] {
+        let e = self.evaluate_motion(t_s, y);
+        [e.r_z_n, e.r_theta_n_m]
+    }
+
+    /// [`Self::evaluate`] from the integrals the motion needs ([`Needed::Motion`]): the
+    /// accelerations, forces, friction, resistance, wetted area and length bit for bit, and
+    /// the coefficients only diagnostics use (C_B, C_C, C_E … C_H, C_K, C_M, C_O … C_R) NaN.
+    /// What a march shows its observer.
+    pub fn evaluate_motion(&self, t_s: f64, y: &State) -> Evaluation {
+        self.evaluate_with(t_s, y, Needed::Motion)
     }
 
     /// The equations of motion at `(t, y)` from the integrals `needed`.

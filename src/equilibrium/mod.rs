@@ -78,7 +78,7 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
     let calm = model.with_wave(Wave::Calm);
     let moment = |theta: f64| -> Result<f64, EquilibriumError> {
         let z = balance_depth(&calm, theta)?;
-        Ok(calm.evaluate(0.0, &[z, theta, 0.0, 0.0]).r_theta_n_m)
+        Ok(calm.residuals(0.0, &[z, theta, 0.0, 0.0])[1])
     };
     let (lo, hi) = (
         TRIM_SEARCH_DEG.0.to_radians(),
@@ -157,7 +157,8 @@ pub fn balance_depth(model: &PlaningModel, theta: f64) -> Result<f64, Equilibriu
     // Deepest keel point: z_k = z_G − x' sinθ + VCG cosθ over x' in [x_tr, x_bow].
     let deepest_offset = (-h.transom_x_m() * s).max(-h.bow_x_m() * s) + h.vcg_m * c;
     let z_dry = -deepest_offset;
-    let r = |z: f64| model.evaluate(0.0, &[z, theta, 0.0, 0.0]).r_z_n;
+    // R_z from the integrals the motion needs: the same bits as `evaluate`'s (`residuals`).
+    let r = |z: f64| model.residuals(0.0, &[z, theta, 0.0, 0.0])[0];
     let f_dry = model.weight_n();
     let mut depth = 0.01 * h.length_m.max(h.beam_m);
     let mut found = None;

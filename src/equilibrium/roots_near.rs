@@ -31,7 +31,7 @@ pub fn attitude_near(model: &PlaningModel, trim_rad: f64) -> Option<SteadyAttitu
     let calm = model.with_wave(Wave::Calm);
     let moment = |t: f64| -> Option<f64> {
         let z = balance_depth(&calm, t).ok()?;
-        Some(calm.evaluate(0.0, &[z, t, 0.0, 0.0]).r_theta_n_m)
+        Some(calm.residuals(0.0, &[z, t, 0.0, 0.0])[1])
     };
     let n = (2.0 * SEARCH_HALF_WIDTH_RAD / SEARCH_STEP_RAD).round() as usize;
     let lo = trim_rad - SEARCH_HALF_WIDTH_RAD;

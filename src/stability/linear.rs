@@ -207,7 +207,7 @@ pub const STAIRCASE_SAMPLES: usize = 64;
 /// keel when that is less (coarse strips): found by doubling or halving from `h_start`, kept
 /// within `h_start/64 … 4 h_start` so the slope stays a local one.
 fn staircase_span(calm: &PlaningModel, y0: &State, j: usize, h_start: f64, width_m: f64) -> f64 {
-    let wetted = |y: &State| calm.evaluate(0.0, y).integrals.wetted_keel_m;
+    let wetted = |y: &State| calm.evaluate_motion(0.0, y).integrals.wetted_keel_m;
     let each_way = (STAIRCASE_STATIONS as f64 * width_m).min(0.25 * wetted(y0));
     let target = 2.0 * each_way;
     let change = |h: f64| {
@@ -231,10 +231,10 @@ fn staircase_span(calm: &PlaningModel, y0: &State, j: usize, h_start: f64, width
     h
 }
 
-/// The forces R = (R_z, R_θ) of the calm model at state y (N, N m).
+/// The forces R = (R_z, R_θ) of the calm model at state y (N, N m), from the integrals the
+/// motion needs (`residuals`: the same bits as `evaluate`'s).
 fn forces(calm: &PlaningModel, y: &State) -> [f64; 2] {
-    let e = calm.evaluate(0.0, y);
-    [e.r_z_n, e.r_theta_n_m]
+    calm.residuals(0.0, y)
 }
 
 /// The central-difference Jacobian of the model's own state derivative at `y0` (a check of

@@ -242,6 +242,55 @@ impl IrregularSea {
         }
         s
     }
+
+    /// The unramped elevation alone at `(x, t)`, `Σ a cos ψ` (m): what a run records at G
+    /// each step. The components are taken eight at a time into eight partial sums added in a
+    /// fixed order at the end (so that it vectorises: a fifth of [`Self::sums_at`]'s work and
+    /// no chain of dependent additions through all components); it equals `sums_at`'s first
+    /// sum to round-off (≈ 1e-16 of Σ|a|), not bit for bit.
+    pub fn elevation_at(&self, x_m: f64, t_s: f64) -> f64 {
+        use super::sincos::{REDUCTION_LIMIT, sin_cos_reduced};
+        const L: usize = 8;
+        let mut acc = [0.0; L];
+        let n = self.components;
+        let full = n / L * L;
+        let block =
+            |v: &[f64], j0: usize| -> [f64; L] { v[j0..j0 + L].try_into().expect("a block of L") };
+        for j0 in (0..full).step_by(L) {
+            let (k, w, p, a) = (
+                block(&self.wavenumber_rad_m, j0),
+                block(&self.frequency_rad_s, j0),
+                block(&self.phase_rad, j0),
+                block(&self.amplitude_m, j0),
+            );
+            let arg: [f64; L] = std::array::from_fn(|i| k[i] * x_m + w[i] * t_s + p[i]);
+            let mut c = [0.0; L];
+            for i in 0..L {
+                c[i] = sin_cos_reduced(arg[i]).1;
+            }
+            if arg.iter().any(|x| x.abs() > REDUCTION_LIMIT) {
+                for i in 0..L {
+                    if arg[i].abs() > REDUCTION_LIMIT {
+                        c[i] = arg[i].cos();
+                    }
+                }
+            }
+            for i in 0..L {
+                acc[i] += a[i] * c[i];
+            }
+        }
+        for j in full..n {
+            let x =
+                self.wavenumber_rad_m[j] * x_m + self.frequency_rad_s[j] * t_s + self.phase_rad[j];
+            let c = if x.abs() > REDUCTION_LIMIT {
+                x.cos()
+            } else {
+                sin_cos_reduced(x).1
+            };
+            acc[j - full] += self.amplitude_m[j] * c;
+        }
+        ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
+    }
 }
 
 #[cfg(test)]
@@ -273,6 +322,42 @@ mod tests {
         }
         let (w, k) = (sea.frequency_rad_s[10], sea.wavenumber_rad_m[10]);
         assert!((w * w - G * k).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_elevation_alone_equals_the_direct_sums_elevation_to_round_off() {
+        // The blocked sum adds the same 203 products (203: a last partial block) in another
+        // order: within a few ulps of Σ|a| (taken as 1e-15), at the origin, far along the
+        // record (the argument's own round-off then dominates, in both alike) and past the
+        // reduction's range, where both take the library's cos.
+        let s = pm(0.1, 1.2);
+        let sea = IrregularSea::from_spectrum(s, 203, 9, 2.0, 20.0, G);
+        let total: f64 = sea.amplitude_m.iter().sum();
+        for (x, t) in [
+            (0.0, 0.0),
+            (0.3, 1.7),
+            (-12.0, 40.0),
+            (5.0e3, 1.0e4),
+            (1.0e9, 0.0),
+        ] {
+            let (direct, alone) = (sea.sums_at(x, t)[0], sea.elevation_at(x, t));
+            assert!(
+                (direct - alone).abs() <= 1e-15 * total,
+                "at x {x} t {t}: {direct} vs {alone}"
+            );
+        }
+        // Through `Wave`: the ramp scales it; a regular wave's is `at`'s, bit for bit.
+        use crate::waves::Wave;
+        let wave = Wave::Irregular(std::sync::Arc::new(sea.clone()));
+        assert_eq!(
+            wave.elevation_at(0.3, 1.7, (0.5, 0.2)),
+            0.5 * sea.elevation_at(0.3, 1.7)
+        );
+        let regular = Wave::Regular(crate::waves::RegularWave::new(0.02, 1.5, G));
+        assert_eq!(
+            regular.elevation_at(0.3, 1.7, (0.5, 0.2)).to_bits(),
+            regular.at(0.3, 1.7, (0.5, 0.2)).elevation_m.to_bits()
+        );
     }
 
     #[test]

@@ -150,6 +150,16 @@ impl Wave {
         }
     }
 
+    /// The elevation ζ (m, up) at `(x, t)` with the ramp `(r, ṙ)`: [`Self::at`]'s, for an
+    /// irregular sea from [`IrregularSea::elevation_at`] (the same to round-off, at a fifth of
+    /// the cost: the observer's record at G).
+    pub fn elevation_at(&self, x_m: f64, t_s: f64, ramp: (f64, f64)) -> f64 {
+        match self {
+            Wave::Calm | Wave::Regular(_) => self.at(x_m, t_s, ramp).elevation_m,
+            Wave::Irregular(sea) => ramp.0 * sea.elevation_at(x_m, t_s),
+        }
+    }
+
     /// The regular wave, if any.
     pub fn regular(&self) -> Option<&RegularWave> {
         match self {
