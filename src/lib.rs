@@ -24,13 +24,14 @@
 //! units:
 //! water: units
 //! hull: hermite
-//! waves:
+//! waves: simd
 //! model:
-//! strip: units hull waves model roots
+//! strip: units hull waves model roots simd
 //! dynamics: water hull waves model strip integrate
 //! integrate:
 //! roots:
 //! hermite:
+//! simd:
 //! simulate: dynamics integrate hermite envelope
 //! envelope: dynamics simulate equilibrium
 //! equilibrium: waves dynamics integrate roots simulate envelope
@@ -75,6 +76,7 @@
 //! | [`integrate`] | PCE, PCA, RK4, RKM, RKF fixed-step; adaptive Dormand–Prince; reference problems |
 //! | [`roots`] | bracketed scalar root finding |
 //! | [`hermite`] | the cubic Hermite basis (pchip hull lines, the adaptive march's dense output) |
+//! | [`simd`] | the instruction set the vectorised loops run on (baseline, AVX2, AVX-512F) |
 //! | [`simulate`] | time marching with divergence checks (a hull out of the water flies on) |
 //! | [`envelope`] | the physical bounds a run's results must stay inside |
 //! | [`equilibrium`] | steady calm running attitude, its stability (porpoising) |
@@ -113,6 +115,7 @@ pub mod reference;
 pub mod roots;
 pub mod run;
 pub mod savitsky;
+pub mod simd;
 pub mod simulate;
 pub mod stability;
 pub mod strip;

@@ -2,7 +2,7 @@
 //! ([`transom`]), the quadrature over stations ([`quadrature`]) and the force integrals
 //! C_A … C_R ([`integrals`]); over uniform strips the integrals take a vectorised kernel
 //! (`kernel.rs`, the same formulas station-parallel) on the widest instruction set the CPU has
-//! (`simd.rs`).
+//! (`simd.rs`, through [`crate::simd`]).
 
 pub mod gauss_legendre;
 pub mod integrals;
@@ -17,5 +17,4 @@ pub use integrals::{ForceIntegrals, Needed, distribution, integrate, integrate_b
 pub use pieces::GaussPieces;
 pub use quadrature::{Quadrature, QuadratureChoice, UniformStrips};
 pub use section::{SectionForces, Snapshot, section_forces};
-pub use simd::{SimdPath, simd_path};
 pub use transom::TransomCorrection;

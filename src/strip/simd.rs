@@ -1,73 +1,17 @@
-//! Which instruction set runs the uniform-strip kernel (`kernel.rs`): the same code compiled
-//! for the baseline target (SSE2 on x86-64), for AVX2 and for AVX-512F, the widest the CPU has
-//! chosen once per process. The section formulas use no fused multiply–add and sum lanes in a
+//! The uniform-strip kernel (`kernel.rs`) on the instruction set chosen by
+//! [`crate::simd::simd_path`]: the same code compiled for the baseline target (SSE2 on x86-64),
+//! for AVX2 and for AVX-512F. The section formulas use no fused multiply–add and sum lanes in a
 //! fixed order; the irregular sea's Chebyshev series (`waves::chebyshev`, `series_fields`) use
 //! `f64::mul_add`, one rounding on every path (the FMA instruction on AVX2+FMA and AVX-512F,
 //! the library's `fma` on the baseline); so all three give the same bits and the choice
-//! changes speed only. The environment variable `PLANING_SIMD` (`portable`, `avx2`, `avx512`)
-//! narrows the choice, for measuring each path (benches/README.md); a path the CPU lacks is
-//! never taken.
+//! changes speed only.
 
 use super::integrals::ForceIntegrals;
 use super::kernel::body;
 use super::quadrature::UniformStrips;
 use super::section::Snapshot;
 use crate::hull::PrismaticHull;
-use std::sync::OnceLock;
-
-/// An instruction-set path of the kernel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum SimdPath {
-    /// The baseline target's (SSE2 on x86-64; whatever the target has elsewhere).
-    Portable,
-    /// AVX2 with FMA, 256-bit vectors.
-    Avx2,
-    /// AVX-512F, 512-bit vectors.
-    Avx512,
-}
-
-impl SimdPath {
-    /// The name `PLANING_SIMD` takes.
-    pub fn name(self) -> &'static str {
-        match self {
-            SimdPath::Portable => "portable",
-            SimdPath::Avx2 => "avx2",
-            SimdPath::Avx512 => "avx512",
-        }
-    }
-}
-
-/// The widest path this CPU supports.
-fn widest() -> SimdPath {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("fma")
-        {
-            return SimdPath::Avx512;
-        }
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            return SimdPath::Avx2;
-        }
-    }
-    SimdPath::Portable
-}
-
-/// The path the kernel takes in this process: the widest the CPU has, narrowed by
-/// `PLANING_SIMD` if that names a narrower one. Chosen on first use.
-pub fn simd_path() -> SimdPath {
-    static CHOICE: OnceLock<SimdPath> = OnceLock::new();
-    *CHOICE.get_or_init(|| {
-        let best = widest();
-        let asked = std::env::var("PLANING_SIMD").ok().and_then(|v| {
-            [SimdPath::Portable, SimdPath::Avx2, SimdPath::Avx512]
-                .into_iter()
-                .find(|p| p.name() == v)
-        });
-        asked.map_or(best, |a| a.min(best))
-    })
-}
+use crate::simd::{SimdPath, simd_path};
 
 /// The integrals of `inst` over `strips` on the chosen path; with `ALL` false only those the
 /// motion needs (the others NaN, see `kernel.rs`).
@@ -88,10 +32,10 @@ fn integrate_on<const ALL: bool>(
 ) -> ForceIntegrals {
     match p {
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: only chosen when the CPU reports AVX-512F and FMA (`widest`).
+        // SAFETY: only chosen when the CPU reports AVX-512F and FMA (`simd::widest`).
         SimdPath::Avx512 => unsafe { integrate_avx512::<ALL>(inst, hull, strips) },
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: only chosen when the CPU reports AVX2 and FMA (`widest`).
+        // SAFETY: only chosen when the CPU reports AVX2 and FMA (`simd::widest`).
         SimdPath::Avx2 => unsafe { integrate_avx2::<ALL>(inst, hull, strips) },
         _ => body::<ALL>(inst, hull, strips),
     }
@@ -123,6 +67,7 @@ mod tests {
     use super::*;
     use crate::dynamics::PlaningModel;
     use crate::model::ModelOptions;
+    use crate::simd::widest;
     use crate::strip::Quadrature;
     use crate::water::Water;
     use crate::waves::{RegularWave, Wave};

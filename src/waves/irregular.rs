@@ -245,52 +245,85 @@ impl IrregularSea {
 
     /// The unramped elevation alone at `(x, t)`, `Σ a cos ψ` (m): what a run records at G
     /// each step. The components are taken eight at a time into eight partial sums added in a
-    /// fixed order at the end (so that it vectorises: a fifth of [`Self::sums_at`]'s work and
-    /// no chain of dependent additions through all components); it equals `sums_at`'s first
-    /// sum to round-off (≈ 1e-16 of Σ|a|), not bit for bit.
+    /// fixed order at the end (so that it vectorises, on the instruction set
+    /// [`crate::simd::simd_path`] chooses: a fifth of [`Self::sums_at`]'s work and no chain of
+    /// dependent additions through all components); it equals `sums_at`'s first sum to
+    /// round-off (≈ 1e-16 of Σ|a|), not bit for bit, and is the same bits on every path.
     pub fn elevation_at(&self, x_m: f64, t_s: f64) -> f64 {
-        use super::sincos::{REDUCTION_LIMIT, sin_cos_reduced};
-        const L: usize = 8;
-        let mut acc = [0.0; L];
-        let n = self.components;
-        let full = n / L * L;
-        let block =
-            |v: &[f64], j0: usize| -> [f64; L] { v[j0..j0 + L].try_into().expect("a block of L") };
-        for j0 in (0..full).step_by(L) {
-            let (k, w, p, a) = (
-                block(&self.wavenumber_rad_m, j0),
-                block(&self.frequency_rad_s, j0),
-                block(&self.phase_rad, j0),
-                block(&self.amplitude_m, j0),
-            );
-            let arg: [f64; L] = std::array::from_fn(|i| k[i] * x_m + w[i] * t_s + p[i]);
-            let mut c = [0.0; L];
+        elevation_on(crate::simd::simd_path(), self, x_m, t_s)
+    }
+}
+
+/// The body of [`IrregularSea::elevation_at`], compiled once per instruction set.
+#[inline(always)]
+fn elevation_body(sea: &IrregularSea, x_m: f64, t_s: f64) -> f64 {
+    use super::sincos::{REDUCTION_LIMIT, sin_cos_reduced};
+    const L: usize = 8;
+    let mut acc = [0.0; L];
+    let n = sea.components;
+    let full = n / L * L;
+    let block =
+        |v: &[f64], j0: usize| -> [f64; L] { v[j0..j0 + L].try_into().expect("a block of L") };
+    for j0 in (0..full).step_by(L) {
+        let (k, w, p, a) = (
+            block(&sea.wavenumber_rad_m, j0),
+            block(&sea.frequency_rad_s, j0),
+            block(&sea.phase_rad, j0),
+            block(&sea.amplitude_m, j0),
+        );
+        let arg: [f64; L] = std::array::from_fn(|i| k[i] * x_m + w[i] * t_s + p[i]);
+        let mut c = [0.0; L];
+        for i in 0..L {
+            c[i] = sin_cos_reduced(arg[i]).1;
+        }
+        if arg.iter().any(|x| x.abs() > REDUCTION_LIMIT) {
             for i in 0..L {
-                c[i] = sin_cos_reduced(arg[i]).1;
-            }
-            if arg.iter().any(|x| x.abs() > REDUCTION_LIMIT) {
-                for i in 0..L {
-                    if arg[i].abs() > REDUCTION_LIMIT {
-                        c[i] = arg[i].cos();
-                    }
+                if arg[i].abs() > REDUCTION_LIMIT {
+                    c[i] = arg[i].cos();
                 }
             }
-            for i in 0..L {
-                acc[i] += a[i] * c[i];
-            }
         }
-        for j in full..n {
-            let x =
-                self.wavenumber_rad_m[j] * x_m + self.frequency_rad_s[j] * t_s + self.phase_rad[j];
-            let c = if x.abs() > REDUCTION_LIMIT {
-                x.cos()
-            } else {
-                sin_cos_reduced(x).1
-            };
-            acc[j - full] += self.amplitude_m[j] * c;
+        for i in 0..L {
+            acc[i] += a[i] * c[i];
         }
-        ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
     }
+    for j in full..n {
+        let x = sea.wavenumber_rad_m[j] * x_m + sea.frequency_rad_s[j] * t_s + sea.phase_rad[j];
+        let c = if x.abs() > REDUCTION_LIMIT {
+            x.cos()
+        } else {
+            sin_cos_reduced(x).1
+        };
+        acc[j - full] += sea.amplitude_m[j] * c;
+    }
+    ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]))
+}
+
+/// [`IrregularSea::elevation_at`] on path `p`, which the CPU must support (as
+/// [`crate::simd::simd_path`] guarantees).
+fn elevation_on(p: crate::simd::SimdPath, sea: &IrregularSea, x_m: f64, t_s: f64) -> f64 {
+    use crate::simd::SimdPath;
+    match p {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: only chosen when the CPU reports AVX-512F and FMA (`simd::widest`).
+        SimdPath::Avx512 => unsafe { elevation_avx512(sea, x_m, t_s) },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: only chosen when the CPU reports AVX2 and FMA (`simd::widest`).
+        SimdPath::Avx2 => unsafe { elevation_avx2(sea, x_m, t_s) },
+        _ => elevation_body(sea, x_m, t_s),
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+fn elevation_avx512(sea: &IrregularSea, x_m: f64, t_s: f64) -> f64 {
+    elevation_body(sea, x_m, t_s)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn elevation_avx2(sea: &IrregularSea, x_m: f64, t_s: f64) -> f64 {
+    elevation_body(sea, x_m, t_s)
 }
 
 #[cfg(test)]
@@ -345,6 +378,19 @@ mod tests {
                 (direct - alone).abs() <= 1e-15 * total,
                 "at x {x} t {t}: {direct} vs {alone}"
             );
+        }
+        // Every instruction set gives the same bits.
+        use crate::simd::{SimdPath, widest};
+        for p in [SimdPath::Portable, SimdPath::Avx2, SimdPath::Avx512] {
+            if p <= widest() {
+                for (x, t) in [(0.3, 1.7), (5.0e3, 1.0e4)] {
+                    assert_eq!(
+                        elevation_on(p, &sea, x, t).to_bits(),
+                        elevation_on(SimdPath::Portable, &sea, x, t).to_bits(),
+                        "{p:?}"
+                    );
+                }
+            }
         }
         // Through `Wave`: the ramp scales it; a regular wave's is `at`'s, bit for bit.
         use crate::waves::Wave;
