@@ -85,34 +85,55 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
         TRIM_SEARCH_DEG.1.to_radians(),
     );
     let step = TRIM_SCAN_STEP_DEG.to_radians();
-    let m_lo = moment(lo)?;
-    let (mut a, mut fa) = (lo, m_lo);
-    let mut bracket = None;
     // A root bow-down of the physical envelope's least trim (a narrowing bow, e.g. Fridsma's,
-    // can balance there with the stem dug in) is kept only if no other is found above it.
+    // can balance there with the stem dug in) is kept only if no other is found above it. So
+    // the scan first runs from the last grid point whose successor is not bow-down of it, and
+    // only when it finds nothing there goes back over the trims below for such a root: the
+    // grid (`lo` plus steps, added one by one as before) and every value on it are the same as
+    // one scan from `lo`, so is the bracket, and the moments below are not computed for a hull
+    // that balances above (the usual case: a third of the scan). One thing differs: a heave
+    // balance that fails only at trims bow-down of the least trim no longer stops the search.
     let least_trim = crate::envelope::Envelope::default().trim_deg.0.to_radians();
-    let mut bow_down = None;
-    while a < hi {
-        let b = (a + step).min(hi);
-        let fb = moment(b)?;
-        if fa > 0.0 && fb <= 0.0 {
-            if b < least_trim {
-                bow_down.get_or_insert(Bracket { a, fa, b, fb });
-            } else {
-                bracket = Some(Bracket { a, fa, b, fb });
-                break;
+    let next = |a: f64| (a + step).min(hi);
+    let mut start = lo;
+    while start < hi && next(start) < least_trim {
+        start = next(start);
+    }
+    let scan =
+        |from: f64, to: f64, f_from: f64, moment: &dyn Fn(f64) -> Result<f64, EquilibriumError>| {
+            let (mut a, mut fa) = (from, f_from);
+            while a < to {
+                let b = next(a);
+                let fb = moment(b)?;
+                if fa > 0.0 && fb <= 0.0 {
+                    return Ok((Some(Bracket { a, fa, b, fb }), fa));
+                }
+                (a, fa) = (b, fb);
+            }
+            Ok((None, fa))
+        };
+    let (above, m_hi) = scan(start, hi, moment(start)?, &moment)?;
+    let bracket = match above {
+        Some(br) => Ok(br),
+        // Nothing at or above the least trim: the first bow-down root, scanning from `lo`.
+        None => {
+            let m_lo = moment(lo)?;
+            match scan(lo, start, m_lo, &moment)? {
+                (Some(br), _) => Ok(br),
+                (None, _) => Err((m_lo, m_hi)),
             }
         }
-        (a, fa) = (b, fb);
-    }
-    let bracket = bracket.or(bow_down);
-    let Some(br) = bracket else {
-        return Err(EquilibriumError::NoTrimBalance {
-            lo_deg: TRIM_SEARCH_DEG.0,
-            hi_deg: TRIM_SEARCH_DEG.1,
-            m_lo_n_m: m_lo,
-            m_hi_n_m: fa,
-        });
+    };
+    let br = match bracket {
+        Ok(br) => br,
+        Err((m_lo, m_hi)) => {
+            return Err(EquilibriumError::NoTrimBalance {
+                lo_deg: TRIM_SEARCH_DEG.0,
+                hi_deg: TRIM_SEARCH_DEG.1,
+                m_lo_n_m: m_lo,
+                m_hi_n_m: m_hi,
+            });
+        }
     };
     let mut failure = None;
     let theta = find_root(
