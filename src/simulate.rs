@@ -75,9 +75,9 @@ pub struct MarchStats {
 }
 
 /// The model as the integrator and the observer see it. The observer's evaluation at a
-/// step's end ([`PlaningModel::evaluate_motion`]) is remembered with the exact bits of its time and state; a stage at exactly that
-/// point (the next step's first stage) takes its accelerations from it instead of evaluating
-/// again. Every other stage takes [`PlaningModel::accelerations`], which skips the integrals
+/// step's end ([`PlaningModel::evaluate_motion`]) is remembered with the exact bits of its
+/// time and state; a stage at exactly that point (the next step's first stage) takes its
+/// accelerations from it instead of evaluating again. Every other stage takes [`PlaningModel::accelerations`], which skips the integrals
 /// only the diagnostics use and gives the same bits.
 struct Shared<'m> {
     model: &'m PlaningModel,

@@ -99,40 +99,37 @@ pub fn steady_attitude(model: &PlaningModel) -> Result<SteadyAttitude, Equilibri
     while start < hi && next(start) < least_trim {
         start = next(start);
     }
-    let scan =
-        |from: f64, to: f64, f_from: f64, moment: &dyn Fn(f64) -> Result<f64, EquilibriumError>| {
-            let (mut a, mut fa) = (from, f_from);
-            while a < to {
-                let b = next(a);
-                let fb = moment(b)?;
-                if fa > 0.0 && fb <= 0.0 {
-                    return Ok((Some(Bracket { a, fa, b, fb }), fa));
-                }
-                (a, fa) = (b, fb);
+    // The first bracket of a bow-up to bow-down change from `from` on, and the moment where
+    // the scan ended.
+    let scan = |from: f64, to: f64, f_from: f64| -> Result<_, EquilibriumError> {
+        let (mut a, mut fa) = (from, f_from);
+        while a < to {
+            let b = next(a);
+            let fb = moment(b)?;
+            if fa > 0.0 && fb <= 0.0 {
+                return Ok((Some(Bracket { a, fa, b, fb }), fb));
             }
-            Ok((None, fa))
-        };
-    let (above, m_hi) = scan(start, hi, moment(start)?, &moment)?;
-    let bracket = match above {
-        Some(br) => Ok(br),
+            (a, fa) = (b, fb);
+        }
+        Ok((None, fa))
+    };
+    let (above, m_hi) = scan(start, hi, moment(start)?)?;
+    let br = match above {
+        Some(br) => br,
         // Nothing at or above the least trim: the first bow-down root, scanning from `lo`.
         None => {
             let m_lo = moment(lo)?;
-            match scan(lo, start, m_lo, &moment)? {
-                (Some(br), _) => Ok(br),
-                (None, _) => Err((m_lo, m_hi)),
+            match scan(lo, start, m_lo)?.0 {
+                Some(br) => br,
+                None => {
+                    return Err(EquilibriumError::NoTrimBalance {
+                        lo_deg: TRIM_SEARCH_DEG.0,
+                        hi_deg: TRIM_SEARCH_DEG.1,
+                        m_lo_n_m: m_lo,
+                        m_hi_n_m: m_hi,
+                    });
+                }
             }
-        }
-    };
-    let br = match bracket {
-        Ok(br) => br,
-        Err((m_lo, m_hi)) => {
-            return Err(EquilibriumError::NoTrimBalance {
-                lo_deg: TRIM_SEARCH_DEG.0,
-                hi_deg: TRIM_SEARCH_DEG.1,
-                m_lo_n_m: m_lo,
-                m_hi_n_m: m_hi,
-            });
         }
     };
     let mut failure = None;

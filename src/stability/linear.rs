@@ -231,12 +231,6 @@ fn staircase_span(calm: &PlaningModel, y0: &State, j: usize, h_start: f64, width
     h
 }
 
-/// The forces R = (R_z, R_θ) of the calm model at state y (N, N m), from the integrals the
-/// motion needs (`residuals`: the same bits as `evaluate`'s).
-fn forces(calm: &PlaningModel, y: &State) -> [f64; 2] {
-    calm.residuals(0.0, y)
-}
-
 /// The central-difference Jacobian of the model's own state derivative at `y0` (a check of
 /// [`linearise`]; it differentiates `𝐌⁻¹ R` directly), ladder started at `h0` or the default.
 pub fn state_jacobian(model: &PlaningModel, y0: &State, h0: Option<[f64; 4]>) -> Jacobian<4> {
@@ -251,13 +245,13 @@ pub fn linearise(model: &PlaningModel, at: Attitude) -> Result<Linearisation, Li
     let calm = model.with_wave(Wave::Calm);
     let y0: State = [at.depth_m, at.trim_rad, 0.0, 0.0];
     let h0 = ladder_start(&calm);
-    let mut dr = central_jacobian(|y| forces(&calm, y), &y0, &h0);
+    let mut dr = central_jacobian(|y| calm.residuals(0.0, y), &y0, &h0);
     if let Quadrature::Uniform(strips) = &calm.quadrature {
         // Uniform strips: the position columns by a fitted slope spanning the stations the
         // wetted keel crosses (module docs, "Uniform strips").
         for j in [DEPTH, PITCH] {
             let h = staircase_span(&calm, &y0, j, h0[j], strips.width_m());
-            let col = fitted_slope(|y| forces(&calm, y), &y0, j, h, STAIRCASE_SAMPLES);
+            let col = fitted_slope(|y| calm.residuals(0.0, y), &y0, j, h, STAIRCASE_SAMPLES);
             dr.d[0][j] = col[0];
             dr.d[1][j] = col[1];
             dr.step[j] = h;
