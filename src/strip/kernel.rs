@@ -393,7 +393,7 @@ struct IrregularScratch {
     /// waves are too short for it), and what it was formed for.
     key: Option<SeriesKey>,
     series: Option<crate::waves::chebyshev::SeaExpansion>,
-    scratch: Vec<f64>,
+    scratch: crate::waves::chebyshev::SeriesScratch,
     /// Coefficients at recent instants: `(t bits, x_c bits)` and terms × FIELDS values.
     levels: [Level; LEVELS],
     next: usize,
@@ -461,7 +461,7 @@ fn series_fields(
             level.0 = None;
         }
         if let Some(s) = &scratch.series {
-            scratch.scratch.resize(s.scratch_len(), 0.0);
+            scratch.scratch = s.scratch();
             for level in &mut scratch.levels {
                 level.1.resize(FIELDS * s.terms, 0.0);
             }

@@ -21,6 +21,15 @@
 //! (`|T_n'| ≤ n²`) within `TAIL_TOLERANCE · k_max Σ_j |w_j|`, plus round-off. For a 1.15 m keel and a
 //! Pierson–Moskowitz sea cut at 4 ω_p (T_p 1.4 s), `c_max ≈ 20` and N ≈ 50.
 //!
+//! Triangle: components are summed in blocks of [`BLOCK`], and a long wave's `J_n(c_j)` is
+//! negligible long before the series ends (below 1e-20 from n ≈ 25 for c_j ≈ 3, against
+//! N ≈ 55 for c_max ≈ 21). The sums of term n therefore start at the first block with an entry
+//! of at least `δ = TAIL_TOLERANCE / N³`; the entries left out change ζ, w_w, ∂w_w/∂t by at
+//! most `N δ Σ_j |w_j| ≤ TAIL_TOLERANCE Σ_j |w_j| / N²` and the slopes (`|T_n'| ≤ n²`) by at
+//! most `δ Σ_n n² Σ_j |w_j| / H ≤ TAIL_TOLERANCE Σ_j |w_j| / H`, within the tail's bound
+//! above wherever c_max ≥ 1. For a Pierson–Moskowitz sea from ω_p/2 to 4 ω_p this is about
+//! two thirds of the full table's multiply–adds.
+//!
 //! Bessel functions by Miller's backward recurrence `J_{n−1} = (2n/c) J_n − J_{n+1}`, normalised
 //! by `J_0 + 2 Σ_k J_{2k} = 1` (A&S 9.1.27, 9.1.46, 9.12; stable for every n below the start).
 
@@ -42,6 +51,30 @@ const SUMMED_ROW: [usize; SUMMED] = [0, 2, 4];
 /// components vectorise and every instruction set adds them in the same order.
 pub const BLOCK: usize = 8;
 
+/// [`BLOCK`] consecutive values on a 64-byte boundary: one AVX-512 register, or two AVX2 ones,
+/// loaded without splitting a cache line (a `Vec<f64>` is only 16-byte aligned, and three in
+/// four of its 64-byte loads then straddle two lines: a third slower here).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(align(64))]
+struct Block([f64; BLOCK]);
+
+/// The values of `blocks`, in order, as one slice (so that loops over them vectorise as loops
+/// over values do: LLVM's loop vectoriser handles the kernels below, its SLP pass on eight
+/// unrolled lanes does not).
+fn flat(blocks: &[Block]) -> &[f64] {
+    // SAFETY: as in `flat_mut`.
+    unsafe { std::slice::from_raw_parts(blocks.as_ptr().cast::<f64>(), blocks.len() * BLOCK) }
+}
+
+/// [`flat`], writable.
+fn flat_mut(blocks: &mut [Block]) -> &mut [f64] {
+    let len = blocks.len() * BLOCK;
+    // SAFETY: `Block` is `repr(align(64))` around `[f64; BLOCK]` with BLOCK = 8, so its size is
+    // exactly BLOCK f64s with no padding and the blocks of a slice are contiguous values; the
+    // borrow of `blocks` is carried by the result.
+    unsafe { std::slice::from_raw_parts_mut(blocks.as_mut_ptr().cast::<f64>(), len) }
+}
+
 /// The Bessel table and weights of one sea over one interval.
 #[derive(Clone, Debug)]
 pub struct SeaExpansion {
@@ -50,13 +83,30 @@ pub struct SeaExpansion {
     pub half_width_m: f64,
     /// Terms N of every series.
     pub terms: usize,
-    /// Components rounded up to a whole number of [`BLOCK`]s.
-    padded: usize,
-    /// `s_n ε_n J_n(c_j)` at `n · padded + j` (zero for the padding), `s_n` = +1 for n mod 4 in
-    /// {0, 1}, −1 for {2, 3} (the sign of iⁿ's real or imaginary part).
-    bessel: Vec<f64>,
-    /// Weights per summed field, `field · padded + j`: a, a ω, a ω².
-    weights: Vec<f64>,
+    /// Blocks of [`BLOCK`] components (the last padded with zero weights).
+    blocks: usize,
+    /// `s_n ε_n J_n(c_j)` at block `n · blocks + j / BLOCK`, lane `j % BLOCK` (zero for the
+    /// padding), `s_n` = +1 for n mod 4 in {0, 1}, −1 for {2, 3} (the sign of iⁿ's real or
+    /// imaginary part).
+    bessel: Vec<Block>,
+    /// The first block of components whose row-n entries are not all below
+    /// [`dropped_entry`]`(terms)`: the sums of term n start there (module docs, "Triangle").
+    first_block: Vec<usize>,
+    /// Weights per summed field, block `field · blocks + j / BLOCK`: a, a ω, a ω².
+    weights: Vec<Block>,
+}
+
+/// What [`SeaExpansion::coefficients`] works in (from [`SeaExpansion::scratch`]).
+#[derive(Clone, Debug, Default)]
+pub struct SeriesScratch {
+    /// sin Ψ_j and cos Ψ_j, a block per [`BLOCK`] components.
+    sin: Vec<Block>,
+    cos: Vec<Block>,
+    /// The weighted trigonometric factors of even and odd terms, `field · blocks + block`.
+    even: Vec<Block>,
+    odd: Vec<Block>,
+    /// Each term's and summed field's lane sums, `n · SUMMED + field`.
+    lanes: Vec<Block>,
 }
 
 /// Is summed field f a cosine sum (ζ, ∂w_w/∂t) rather than a sine sum (w_w)?
@@ -89,56 +139,88 @@ impl SeaExpansion {
         if terms > MAX_TERMS {
             return None;
         }
-        let padded = nc.div_ceil(BLOCK) * BLOCK;
-        let mut bessel = vec![0.0; terms * padded];
+        let blocks = nc.div_ceil(BLOCK);
+        let mut bessel = vec![Block::default(); terms * blocks];
         for j in 0..nc {
             let jn = bessel_j(sea.wavenumber_rad_m[j] * half, terms);
             for (n, v) in jn.iter().enumerate() {
                 let eps = if n == 0 { 1.0 } else { 2.0 };
                 let sign = if n % 4 < 2 { 1.0 } else { -1.0 };
-                bessel[n * padded + j] = sign * eps * v;
+                bessel[n * blocks + j / BLOCK].0[j % BLOCK] = sign * eps * v;
             }
         }
-        let mut weights = vec![0.0; SUMMED * padded];
+        let drop = dropped_entry(terms);
+        let first_block = (0..terms)
+            .map(|n| {
+                bessel[n * blocks..(n + 1) * blocks]
+                    .iter()
+                    .position(|b| b.0.iter().any(|v| v.abs() >= drop))
+                    .unwrap_or(blocks)
+            })
+            .collect();
+        let mut weights = vec![Block::default(); SUMMED * blocks];
         for j in 0..nc {
             let (a, w) = (sea.amplitude_m[j], sea.frequency_rad_s[j]);
             for (f, v) in [a, a * w, a * w * w].into_iter().enumerate() {
-                weights[f * padded + j] = v;
+                weights[f * blocks + j / BLOCK].0[j % BLOCK] = v;
             }
         }
         Some(Self {
             centre_m: centre,
             half_width_m: half,
             terms,
-            padded,
+            blocks,
             bessel,
+            first_block,
             weights,
         })
     }
 
-    /// Scratch [`Self::coefficients`] needs (f64s).
-    pub fn scratch_len(&self) -> usize {
-        (2 * SUMMED + 2) * self.padded + self.terms * SUMMED * BLOCK
+    /// Table entries each instant's sums run over (module docs, "Triangle"): per summed field,
+    /// one multiply–add per entry.
+    pub fn summed_entries(&self) -> usize {
+        self.first_block
+            .iter()
+            .map(|&b| (self.blocks - b) * BLOCK)
+            .sum()
+    }
+
+    /// Scratch for [`Self::coefficients`], sized for this expansion.
+    pub fn scratch(&self) -> SeriesScratch {
+        let zeros = |n: usize| vec![Block::default(); n];
+        SeriesScratch {
+            sin: zeros(self.blocks),
+            cos: zeros(self.blocks),
+            even: zeros(SUMMED * self.blocks),
+            odd: zeros(SUMMED * self.blocks),
+            lanes: zeros(SUMMED * self.terms),
+        }
     }
 
     /// The coefficients `C_{f,n}` at `out[n · FIELDS + f]` of the five sums at time `t_s`,
-    /// with the interval's centre at earth x `x_centre_m`; `scratch` of [`Self::scratch_len`].
+    /// with the interval's centre at earth x `x_centre_m`; `scratch` from [`Self::scratch`].
     #[inline(always)]
     pub fn coefficients(
         &self,
         sea: &IrregularSea,
         x_centre_m: f64,
         t_s: f64,
-        scratch: &mut [f64],
+        scratch: &mut SeriesScratch,
         out: &mut [f64],
     ) {
         use super::sincos::{REDUCTION_LIMIT, sin_cos_reduced};
-        let (np, nt) = (self.padded, self.terms);
-        let (scratch, lanes) = scratch[..self.scratch_len()].split_at_mut((2 * SUMMED + 2) * np);
-        let (sin_cos, products) = scratch.split_at_mut(2 * np);
-        let (sn, cs) = sin_cos.split_at_mut(np);
-        // (sin Ψ_j, cos Ψ_j), branch-free so that it vectorises; arguments past the
-        // reduction's range (records hours long) then take the library's.
+        let (nb, nt) = (self.blocks, self.terms);
+        let SeriesScratch {
+            sin,
+            cos,
+            even,
+            odd,
+            lanes,
+        } = scratch;
+        // (sin Ψ_j, cos Ψ_j), branch-free so that it vectorises (the padding keeps its zeros,
+        // against zero weights); arguments past the reduction's range (records hours long)
+        // then take the library's.
+        let (sn, cs) = (flat_mut(sin), flat_mut(cos));
         let args = sea
             .wavenumber_rad_m
             .iter()
@@ -148,85 +230,80 @@ impl SeaExpansion {
         for ((s, c), arg) in sn.iter_mut().zip(cs.iter_mut()).zip(args.clone()) {
             (*s, *c) = sin_cos_reduced(arg);
         }
-        for (j, arg) in args.enumerate() {
-            if arg.abs() > REDUCTION_LIMIT {
-                (sn[j], cs[j]) = arg.sin_cos();
-            }
-        }
-        // Per component and field the weight times, for even n, cos Ψ (cosine sums: Re iⁿe^{iΨ}
-        // = s_n cos Ψ) or sin Ψ (sine sums: s_n sin Ψ), and for odd n −sin Ψ (cosine) or cos Ψ
-        // (sine); block by block, `((parity · blocks + b) · SUMMED + f) · BLOCK + l`.
-        let blocks = np / BLOCK;
-        let (even, odd) = products.split_at_mut(SUMMED * np);
-        for b in 0..blocks {
-            let o = b * BLOCK;
-            let s8: &[f64; BLOCK] = sn[o..o + BLOCK].try_into().expect("block");
-            let c8: &[f64; BLOCK] = cs[o..o + BLOCK].try_into().expect("block");
-            for (f, &cosine) in COSINE.iter().enumerate() {
-                let w8: &[f64; BLOCK] = self.weights[f * np + o..f * np + o + BLOCK]
-                    .try_into()
-                    .expect("block");
-                let p = (b * SUMMED + f) * BLOCK;
-                let e8: &mut [f64; BLOCK] = (&mut even[p..p + BLOCK]).try_into().expect("block");
-                for l in 0..BLOCK {
-                    e8[l] = w8[l] * if cosine { c8[l] } else { s8[l] };
-                }
-                let d8: &mut [f64; BLOCK] = (&mut odd[p..p + BLOCK]).try_into().expect("block");
-                for l in 0..BLOCK {
-                    d8[l] = w8[l] * if cosine { -s8[l] } else { c8[l] };
+        // Any argument past the reduction's range? (An OR of comparisons, so that it vectorises.)
+        if args
+            .clone()
+            .fold(false, |far, arg| far | (arg.abs() > REDUCTION_LIMIT))
+        {
+            for (j, arg) in args.enumerate() {
+                if arg.abs() > REDUCTION_LIMIT {
+                    (sn[j], cs[j]) = arg.sin_cos();
                 }
             }
         }
-        let (even, odd): (&[f64], &[f64]) = (even, odd);
+        let (sn, cs): (&[f64], &[f64]) = (sn, cs);
+        // Per field the weight times, for even n, cos Ψ (cosine sums: Re iⁿe^{iΨ} = s_n cos Ψ)
+        // or sin Ψ (sine sums: s_n sin Ψ), and for odd n −sin Ψ (cosine) or cos Ψ (sine), at
+        // block `field · blocks + b` of `even` and `odd`.
+        let (even_at, odd_at) = (flat_mut(even), flat_mut(odd));
+        let np = nb * BLOCK;
+        for (f, &cosine) in COSINE.iter().enumerate() {
+            let w = flat(&self.weights[f * nb..(f + 1) * nb]);
+            let (at_even, at_odd, odd_sign) = if cosine {
+                (cs, sn, -1.0)
+            } else {
+                (sn, cs, 1.0)
+            };
+            let e = &mut even_at[f * np..(f + 1) * np];
+            for ((e, w), x) in e.iter_mut().zip(w).zip(at_even) {
+                *e = w * x;
+            }
+            let d = &mut odd_at[f * np..(f + 1) * np];
+            for ((d, w), x) in d.iter_mut().zip(w).zip(at_odd) {
+                *d = w * (odd_sign * x);
+            }
+        }
+        let (even, odd): (&[Block], &[Block]) = (even, odd);
         // The lane sums of every term go to memory first and are added across lanes after:
         // storing each field's eight lanes keeps the compiler vectorising across components
         // (with the five per-term totals stored directly it vectorises across fields instead).
-        for (n, lane) in lanes.chunks_exact_mut(SUMMED * BLOCK).enumerate() {
-            let row = &self.bessel[n * np..(n + 1) * np];
+        for (n, lane) in lanes[..nt * SUMMED].chunks_exact_mut(SUMMED).enumerate() {
+            // From the row's first block that is not left out (module docs, "Triangle").
+            let from = self.first_block[n];
+            let row = &self.bessel[n * nb + from..(n + 1) * nb];
             let v = if n % 2 == 0 { even } else { odd };
-            // Fixed-size blocks, so that the loop over the fields is unrolled and the
-            // accumulators stay in registers (with slices of unknown length they went through
-            // memory each block: a load–add–store chain per field). Two blocks at a time, each
-            // into its own accumulators, so that 2 × SUMMED multiply–add chains run side by
-            // side instead of SUMMED (each waits on the previous block's result otherwise); a
-            // last odd block goes to the first half, and the halves are added at the end.
+            let x: [&[Block]; SUMMED] = std::array::from_fn(|f| &v[f * nb + from..(f + 1) * nb]);
+            // Two blocks at a time, each into its own accumulators, so that 2 × SUMMED
+            // multiply–add chains run side by side instead of SUMMED (each waits on the
+            // previous block's result otherwise); a last odd block goes to the first half, and
+            // the halves are added at the end.
             let mut pair = [[0.0; BLOCK]; 2 * SUMMED];
-            let rows = row.chunks_exact(2 * BLOCK);
-            let r_odd = rows.remainder();
-            let products = v.chunks_exact(2 * SUMMED * BLOCK);
-            let x_odd = products.remainder();
-            for (r, x) in rows.zip(products) {
-                let r: &[f64; 2 * BLOCK] = r.try_into().expect("two blocks");
-                let x: &[f64; 2 * SUMMED * BLOCK] = x.try_into().expect("two blocks");
-                for (f, a) in pair.iter_mut().enumerate() {
-                    let h = f / SUMMED;
-                    let rh: &[f64; BLOCK] =
-                        r[h * BLOCK..(h + 1) * BLOCK].try_into().expect("block");
-                    let xf: &[f64; BLOCK] =
-                        x[f * BLOCK..(f + 1) * BLOCK].try_into().expect("block");
-                    multiply_add(a, rh, xf);
+            let pairs = row.len() / 2;
+            for i in 0..pairs {
+                for h in 0..2 {
+                    let r = &row[2 * i + h].0;
+                    for (f, x) in x.iter().enumerate() {
+                        multiply_add(&mut pair[h * SUMMED + f], r, &x[2 * i + h].0);
+                    }
                 }
             }
-            if let Ok(r) = <&[f64; BLOCK]>::try_from(r_odd) {
-                for (f, a) in pair[..SUMMED].iter_mut().enumerate() {
-                    let xf: &[f64; BLOCK] =
-                        x_odd[f * BLOCK..(f + 1) * BLOCK].try_into().expect("block");
-                    multiply_add(a, r, xf);
+            if row.len() % 2 == 1 {
+                let r = &row[2 * pairs].0;
+                for (f, x) in x.iter().enumerate() {
+                    multiply_add(&mut pair[f], r, &x[2 * pairs].0);
                 }
             }
-            let mut acc = [[0.0; BLOCK]; SUMMED];
-            for (f, a) in acc.iter_mut().enumerate() {
-                for l in 0..BLOCK {
-                    a[l] = pair[f][l] + pair[SUMMED + f][l];
+            let (first, second) = pair.split_at(SUMMED);
+            for ((dst, a), b) in lane.iter_mut().zip(first).zip(second) {
+                for ((d, a), b) in dst.0.iter_mut().zip(a).zip(b) {
+                    *d = a + b;
                 }
-            }
-            for (dst, a) in lane.chunks_exact_mut(BLOCK).zip(&acc) {
-                dst.copy_from_slice(a);
             }
         }
         let out = &mut out[..nt * FIELDS];
-        for (n, a) in lanes.chunks_exact(SUMMED * BLOCK).enumerate() {
-            for (f, a) in a.chunks_exact(BLOCK).enumerate() {
+        for (n, a) in lanes[..nt * SUMMED].chunks_exact(SUMMED).enumerate() {
+            for (f, a) in a.iter().enumerate() {
+                let a = &a.0;
                 out[n * FIELDS + SUMMED_ROW[f]] =
                     ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
             }
@@ -244,6 +321,12 @@ impl SeaExpansion {
             out[to] = 0.5 * b_next * inv_h;
         }
     }
+}
+
+/// The largest `|s_n ε_n J_n(c_j)|` a row may leave out at the start (module docs,
+/// "Triangle"): `TAIL_TOLERANCE / N³` for a series of N terms.
+fn dropped_entry(terms: usize) -> f64 {
+    TAIL_TOLERANCE / (terms as f64).powi(3)
 }
 
 /// `a += r x`, lane by lane, fused (one rounding: a vector FMA where the caller is compiled
@@ -336,7 +419,15 @@ mod tests {
         let (lo, hi) = (-0.5, 0.7);
         let e = SeaExpansion::new(&sea, lo, hi).expect("c_max ≈ 21 takes about 50 terms");
         assert!(e.terms > 30 && e.terms < 70, "{} terms", e.terms);
-        let mut scratch = vec![0.0; e.scratch_len()];
+        // The long waves' rows end early (module docs, "Triangle": about two thirds of the
+        // table for this sea); the sums below still hold to the tail's tolerance.
+        let full = e.terms * 208;
+        let summed = e.summed_entries();
+        assert!(
+            summed < full * 3 / 4 && summed > full / 3,
+            "{summed} of {full} entries"
+        );
+        let mut scratch = e.scratch();
         let mut c = vec![0.0; FIELDS * e.terms];
         // Σ_j |w_j| of each sum: a, a k, a ω, a ω k, a ω².
         let scale: Vec<f64> = (0..FIELDS)
