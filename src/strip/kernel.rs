@@ -81,6 +81,9 @@ const VOLUME: usize = 21; // Σ w A
 const HALF_BEAMS: usize = 22; // Σ w b
 const KEEL: usize = 23; // Σ w (wet stations)
 
+/// 64-byte aligned: with only the motion's sums wanted they live in memory (`stations`), and an
+/// AVX-512 load or store of a lane row must not straddle two cache lines.
+#[repr(align(64))]
 struct Sums([V; N_SUMS]);
 
 impl Sums {
