@@ -81,6 +81,8 @@ pub struct MarchStats {
 /// only the diagnostics use and gives the same bits.
 struct Shared<'m> {
     model: &'m PlaningModel,
+    /// The time the step under way ends at, `t0 + (i+1)Δt` ([`on_grid`]).
+    step_end_s: f64,
     last: Option<(u64, [u64; 4], [f64; 2])>,
     observer_calls: u64,
     shared: u64,
@@ -90,6 +92,7 @@ impl<'m> Shared<'m> {
     fn new(model: &'m PlaningModel) -> Self {
         Self {
             model,
+            step_end_s: f64::NAN,
             last: None,
             observer_calls: 0,
             shared: 0,
@@ -120,9 +123,21 @@ impl OdeSystem<4> for Shared<'_> {
                 self.shared += 1;
                 a
             }
-            _ => self.model.accelerations(t, y),
+            _ => self.model.accelerations(on_grid(t, self.step_end_s), y),
         };
         [y[DEPTH_RATE], y[PITCH_RATE], z_ddot, theta_ddot]
+    }
+}
+
+/// A stage time `t` that is the step's end `t + Δt` to round-off is taken as the grid time
+/// `t0 + (i+1)Δt` the observer sees (the two differ in the last bit about one step in three), so
+/// that the last stage and the observer evaluate at the same instant and share what depends on
+/// the instant only (the irregular sea's series coefficients, `strip::kernel`).
+fn on_grid(t: f64, step_end_s: f64) -> f64 {
+    if (t - step_end_s).abs() <= 4.0 * f64::EPSILON * step_end_s.abs() {
+        step_end_s
+    } else {
+        t
     }
 }
 
@@ -158,8 +173,9 @@ pub fn march(
     }
     for i in 0..steps {
         let t = t0_s + i as f64 * dt_s;
-        stepper.step(&mut sys, t, &mut y, dt_s);
         let t_new = t0_s + (i + 1) as f64 * dt_s;
+        sys.step_end_s = t_new;
+        stepper.step(&mut sys, t, &mut y, dt_s);
         stats.steps += 1;
         let e = sys.observe(t_new, &y);
         if offer(&mut observer, t_new, &y, &e)? {
@@ -384,15 +400,21 @@ mod tests {
             let mut plain = Vec::new();
             let mut stepper = FixedStepper::<4>::new(scheme);
             // Every stage a full evaluation, as before the accelerations-only path existed.
+            // Stage times at the step's end are taken on the grid (`on_grid`), as the march does.
+            let step_end = std::cell::Cell::new(f64::NAN);
             let mut full = |t: f64, y: &State| -> State {
-                let e = m.evaluate(t, y);
+                let e = m.evaluate(on_grid(t, step_end.get()), y);
                 [y[2], y[3], e.z_ddot_m_s2, e.theta_ddot_rad_s2]
             };
             let mut y = y0;
-            plain.push((y, m.evaluate_motion(0.0, &y)));
+            let mut observed = vec![(y, 0.0)];
             for i in 0..steps {
+                step_end.set((i + 1) as f64 * dt);
                 stepper.step(&mut full, i as f64 * dt, &mut y, dt);
-                plain.push((y, m.evaluate_motion((i + 1) as f64 * dt, &y)));
+                observed.push((y, (i + 1) as f64 * dt));
+            }
+            for (y, t) in observed {
+                plain.push((y, m.evaluate_motion(t, &y)));
             }
             let mut shared = Vec::new();
             let (_, stats) = march(&mut m, scheme, dt, 0.0, y0, steps, |s| {
