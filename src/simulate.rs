@@ -77,8 +77,10 @@ pub struct MarchStats {
 /// The model as the integrator and the observer see it. The observer's evaluation at a
 /// step's end ([`PlaningModel::evaluate_motion`]) is remembered with the exact bits of its
 /// time and state; a stage at exactly that point (the next step's first stage) takes its
-/// accelerations from it instead of evaluating again. Every other stage takes [`PlaningModel::accelerations`], which skips the integrals
-/// only the diagnostics use and gives the same bits.
+/// accelerations from it instead of evaluating again. Every other stage takes
+/// [`PlaningModel::accelerations`], which skips the integrals only the diagnostics use and
+/// gives the same bits, at its own time or, when that is the step's end to round-off, at the
+/// grid time the observer uses ([`on_grid`]).
 struct Shared<'m> {
     model: &'m PlaningModel,
     /// The time the step under way ends at, `t0 + (i+1)Δt` ([`on_grid`]).

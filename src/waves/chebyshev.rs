@@ -28,7 +28,7 @@
 //! most `N δ Σ_j |w_j| ≤ TAIL_TOLERANCE Σ_j |w_j| / N²` and the slopes (`|T_n'| ≤ n²`) by at
 //! most `δ Σ_n n² Σ_j |w_j| / H ≤ TAIL_TOLERANCE Σ_j |w_j| / H`, within the tail's bound
 //! above wherever c_max ≥ 1. For a Pierson–Moskowitz sea from ω_p/2 to 4 ω_p this is about
-//! two thirds of the full table's multiply–adds.
+//! 60 % of the full table's multiply–adds.
 //!
 //! Bessel functions by Miller's backward recurrence `J_{n−1} = (2n/c) J_n − J_{n+1}`, normalised
 //! by `J_0 + 2 Σ_k J_{2k} = 1` (A&S 9.1.27, 9.1.46, 9.12; stable for every n below the start).
@@ -419,9 +419,9 @@ mod tests {
         let (lo, hi) = (-0.5, 0.7);
         let e = SeaExpansion::new(&sea, lo, hi).expect("c_max ≈ 21 takes about 50 terms");
         assert!(e.terms > 30 && e.terms < 70, "{} terms", e.terms);
-        // The long waves' rows end early (module docs, "Triangle": about two thirds of the
-        // table for this sea); the sums below still hold to the tail's tolerance.
-        let full = e.terms * 208;
+        // The long waves' rows end early (module docs, "Triangle": about 60 % of the table
+        // for this sea); the sums below still hold to the tail's tolerance.
+        let full = e.terms * sea.components.div_ceil(BLOCK) * BLOCK;
         let summed = e.summed_entries();
         assert!(
             summed < full * 3 / 4 && summed > full / 3,
