@@ -21,14 +21,22 @@
 //! (`|T_n'| ≤ n²`) within `TAIL_TOLERANCE · k_max Σ_j |w_j|`, plus round-off. For a 1.15 m keel and a
 //! Pierson–Moskowitz sea cut at 4 ω_p (T_p 1.4 s), `c_max ≈ 20` and N ≈ 50.
 //!
-//! Triangle: components are summed in blocks of [`BLOCK`], and a long wave's `J_n(c_j)` is
-//! negligible long before the series ends (below 1e-20 from n ≈ 25 for c_j ≈ 3, against
-//! N ≈ 55 for c_max ≈ 21). The sums of term n therefore start at the first block with an entry
-//! of at least `δ = TAIL_TOLERANCE / N³`; the entries left out change ζ, w_w, ∂w_w/∂t by at
-//! most `N δ Σ_j |w_j| ≤ TAIL_TOLERANCE Σ_j |w_j| / N²` and the slopes (`|T_n'| ≤ n²`) by at
-//! most `δ Σ_n n² Σ_j |w_j| / H ≤ TAIL_TOLERANCE Σ_j |w_j| / H`, within the tail's bound
-//! above wherever c_max ≥ 1. For a Pierson–Moskowitz sea from ω_p/2 to 4 ω_p this is about
-//! 60 % of the full table's multiply–adds.
+//! Sums: each instant's coefficients are a product of the table `ε_n s_n J_n(c_j)` (terms ×
+//! components) with three vectors of weighted factors (`w_j cos Ψ_j` or `w_j sin Ψ_j`, which
+//! one by the parity of n). They are formed with the terms in the vector lanes: the rows of one
+//! parity in blocks of [`BLOCK`], [`TILE`] blocks to a register tile, and for each component in
+//! turn its column of the tile times its three factors added into the tile's accumulators. So
+//! every sum runs over the components in order, one fused multiply–add each, with no sums
+//! across lanes, and a factor loaded once serves a whole tile.
+//!
+//! Triangle: a long wave's `J_n(c_j)` is negligible long before the series ends (below 1e-20
+//! from n ≈ 25 for c_j ≈ 3, against N ≈ 55 for c_max ≈ 21). Each component's sums in a tile
+//! therefore stop after its last row block with an entry of at least `δ = TAIL_TOLERANCE / N³`;
+//! the entries left out change ζ, w_w, ∂w_w/∂t by at most `N δ Σ_j |w_j| ≤ TAIL_TOLERANCE
+//! Σ_j |w_j| / N²` and the slopes (`|T_n'| ≤ n²`) by at most `δ Σ_n n² Σ_j |w_j| / H ≤
+//! TAIL_TOLERANCE Σ_j |w_j| / H`, within the tail's bound above wherever c_max ≥ 1. For a
+//! Pierson–Moskowitz sea from ω_p/2 to 4 ω_p this is about three quarters of the full table's
+//! multiply–adds (blocks of eight rows, each a multiple of sixteen terms, are kept whole).
 //!
 //! Bessel functions by Miller's backward recurrence `J_{n−1} = (2n/c) J_n − J_{n+1}`, normalised
 //! by `J_0 + 2 Σ_k J_{2k} = 1` (A&S 9.1.27, 9.1.46, 9.12; stable for every n below the start).
@@ -75,6 +83,21 @@ fn flat_mut(blocks: &mut [Block]) -> &mut [f64] {
     unsafe { std::slice::from_raw_parts_mut(blocks.as_mut_ptr().cast::<f64>(), len) }
 }
 
+/// Row blocks of one parity summed together per component (module docs, "Sums"): a tile's
+/// `TILE × SUMMED` lane accumulators stay in registers (12 of AVX-512's 32; 24 of AVX2's 16,
+/// which then spill some, at no cost to the bits).
+const TILE: usize = 4;
+
+/// Components `from .. to` of one register tile whose sums run over its first `blocks` row
+/// blocks (the rest of their entries in the tile are below [`dropped_entry`]).
+#[derive(Clone, Copy, Debug)]
+struct Segment {
+    tile: usize,
+    from: usize,
+    to: usize,
+    blocks: usize,
+}
+
 /// The Bessel table and weights of one sea over one interval.
 #[derive(Clone, Debug)]
 pub struct SeaExpansion {
@@ -83,15 +106,17 @@ pub struct SeaExpansion {
     pub half_width_m: f64,
     /// Terms N of every series.
     pub terms: usize,
-    /// Blocks of [`BLOCK`] components (the last padded with zero weights).
+    /// Blocks of [`BLOCK`] components (the last padded with zero weights) in the weights and
+    /// trigonometric factors.
     blocks: usize,
-    /// `s_n ε_n J_n(c_j)` at block `n · blocks + j / BLOCK`, lane `j % BLOCK` (zero for the
-    /// padding), `s_n` = +1 for n mod 4 in {0, 1}, −1 for {2, 3} (the sign of iⁿ's real or
+    /// Per parity p of n, `s_n ε_n J_n(c_j)` of term n = p + 2i at block
+    /// `(tile · N_c + j) · TILE + r` with `i = BLOCK (TILE · tile + r) + lane` (zero past the
+    /// last term); `s_n` = +1 for n mod 4 in {0, 1}, −1 for {2, 3} (the sign of iⁿ's real or
     /// imaginary part).
-    bessel: Vec<Block>,
-    /// The first block of components whose row-n entries are not all below
-    /// [`dropped_entry`]`(terms)`: the sums of term n start there (module docs, "Triangle").
-    first_block: Vec<usize>,
+    bessel: [Vec<Block>; 2],
+    /// Per parity, the runs of components each tile sums, tile by tile and in component order
+    /// (module docs, "Triangle").
+    segments: [Vec<Segment>; 2],
     /// Weights per summed field, block `field · blocks + j / BLOCK`: a, a ω, a ω².
     weights: Vec<Block>,
 }
@@ -105,8 +130,11 @@ pub struct SeriesScratch {
     /// The weighted trigonometric factors of even and odd terms, `field · blocks + block`.
     even: Vec<Block>,
     odd: Vec<Block>,
-    /// Each term's and summed field's lane sums, `n · SUMMED + field`.
-    lanes: Vec<Block>,
+}
+
+/// Terms n of parity p below `terms`: p, p + 2, …
+fn rows_of_parity(terms: usize, p: usize) -> usize {
+    (terms + 1).saturating_sub(p) / 2
 }
 
 /// Is summed field f a cosine sum (ζ, ∂w_w/∂t) rather than a sine sum (w_w)?
@@ -140,24 +168,45 @@ impl SeaExpansion {
             return None;
         }
         let blocks = nc.div_ceil(BLOCK);
-        let mut bessel = vec![Block::default(); terms * blocks];
+        let drop = dropped_entry(terms);
+        let tiles = [0, 1].map(|p| rows_of_parity(terms, p).div_ceil(BLOCK * TILE));
+        let mut bessel = tiles.map(|t| vec![Block::default(); t * nc * TILE]);
         for j in 0..nc {
             let jn = bessel_j(sea.wavenumber_rad_m[j] * half, terms);
             for (n, v) in jn.iter().enumerate() {
                 let eps = if n == 0 { 1.0 } else { 2.0 };
                 let sign = if n % 4 < 2 { 1.0 } else { -1.0 };
-                bessel[n * blocks + j / BLOCK].0[j % BLOCK] = sign * eps * v;
+                let (p, i) = (n % 2, n / 2);
+                let (row_block, lane) = (i / BLOCK, i % BLOCK);
+                let (tile, r) = (row_block / TILE, row_block % TILE);
+                bessel[p][(tile * nc + j) * TILE + r].0[lane] = sign * eps * v;
             }
         }
-        let drop = dropped_entry(terms);
-        let first_block = (0..terms)
-            .map(|n| {
-                bessel[n * blocks..(n + 1) * blocks]
-                    .iter()
-                    .position(|b| b.0.iter().any(|v| v.abs() >= drop))
-                    .unwrap_or(blocks)
-            })
-            .collect();
+        // Each component's row blocks in a tile up to its last with an entry of at least
+        // `drop`, in runs of components with the same count.
+        let segments = [0, 1].map(|p| {
+            let mut runs: Vec<Segment> = Vec::new();
+            for tile in 0..tiles[p] {
+                for j in 0..nc {
+                    let at = &bessel[p][(tile * nc + j) * TILE..(tile * nc + j + 1) * TILE];
+                    let blocks = at
+                        .iter()
+                        .rposition(|b| b.0.iter().any(|v| v.abs() >= drop))
+                        .map_or(0, |r| r + 1);
+                    match runs.last_mut() {
+                        Some(s) if s.tile == tile && s.to == j && s.blocks == blocks => s.to += 1,
+                        _ if blocks == 0 => {}
+                        _ => runs.push(Segment {
+                            tile,
+                            from: j,
+                            to: j + 1,
+                            blocks,
+                        }),
+                    }
+                }
+            }
+            runs
+        });
         let mut weights = vec![Block::default(); SUMMED * blocks];
         for j in 0..nc {
             let (a, w) = (sea.amplitude_m[j], sea.frequency_rad_s[j]);
@@ -171,17 +220,26 @@ impl SeaExpansion {
             terms,
             blocks,
             bessel,
-            first_block,
+            segments,
             weights,
         })
     }
 
     /// Table entries each instant's sums run over (module docs, "Triangle"): per summed field,
-    /// one multiply–add per entry.
+    /// one multiply–add per entry (the padding past the last term not counted).
     pub fn summed_entries(&self) -> usize {
-        self.first_block
-            .iter()
-            .map(|&b| (self.blocks - b) * BLOCK)
+        (0..2)
+            .map(|p| {
+                let rows = rows_of_parity(self.terms, p);
+                self.segments[p]
+                    .iter()
+                    .map(|s| {
+                        let first = s.tile * TILE * BLOCK;
+                        let covered = (first + s.blocks * BLOCK).min(rows) - first;
+                        (s.to - s.from) * covered
+                    })
+                    .sum::<usize>()
+            })
             .sum()
     }
 
@@ -193,7 +251,6 @@ impl SeaExpansion {
             cos: zeros(self.blocks),
             even: zeros(SUMMED * self.blocks),
             odd: zeros(SUMMED * self.blocks),
-            lanes: zeros(SUMMED * self.terms),
         }
     }
 
@@ -215,7 +272,6 @@ impl SeaExpansion {
             cos,
             even,
             odd,
-            lanes,
         } = scratch;
         // (sin Ψ_j, cos Ψ_j), branch-free so that it vectorises (the padding keeps its zeros,
         // against zero weights); arguments past the reduction's range (records hours long)
@@ -263,49 +319,38 @@ impl SeaExpansion {
                 *d = w * (odd_sign * x);
             }
         }
-        let (even, odd): (&[Block], &[Block]) = (even, odd);
-        // The lane sums of every term go to memory first and are added across lanes after:
-        // storing each field's eight lanes keeps the compiler vectorising across components
-        // (with the five per-term totals stored directly it vectorises across fields instead).
-        for (n, lane) in lanes[..nt * SUMMED].chunks_exact_mut(SUMMED).enumerate() {
-            // From the row's first block that is not left out (module docs, "Triangle").
-            let from = self.first_block[n];
-            let row = &self.bessel[n * nb + from..(n + 1) * nb];
-            let v = if n % 2 == 0 { even } else { odd };
-            let x: [&[Block]; SUMMED] = std::array::from_fn(|f| &v[f * nb + from..(f + 1) * nb]);
-            // Two blocks at a time, each into its own accumulators, so that 2 × SUMMED
-            // multiply–add chains run side by side instead of SUMMED (each waits on the
-            // previous block's result otherwise); a last odd block goes to the first half, and
-            // the halves are added at the end.
-            let mut pair = [[0.0; BLOCK]; 2 * SUMMED];
-            let pairs = row.len() / 2;
-            for i in 0..pairs {
-                for h in 0..2 {
-                    let r = &row[2 * i + h].0;
-                    for (f, x) in x.iter().enumerate() {
-                        multiply_add(&mut pair[h * SUMMED + f], r, &x[2 * i + h].0);
+        let (even, odd): (&[f64], &[f64]) = (even_at, odd_at);
+        // Per parity and register tile, every component's factors times its column of the
+        // table into the tile's accumulators (module docs, "Sums"), then out to the rows.
+        let out = &mut out[..nt * FIELDS];
+        let nc = sea.components;
+        for (p, x) in [even, odd].into_iter().enumerate() {
+            let rows = rows_of_parity(nt, p);
+            let mut segments = self.segments[p].iter().peekable();
+            for tile in 0..rows.div_ceil(BLOCK * TILE) {
+                let mut acc = [[[0.0; BLOCK]; SUMMED]; TILE];
+                while let Some(s) = segments.next_if(|s| s.tile == tile) {
+                    let table =
+                        &self.bessel[p][(tile * nc + s.from) * TILE..(tile * nc + s.to) * TILE];
+                    let x: [&[f64]; SUMMED] =
+                        std::array::from_fn(|f| &x[f * np + s.from..f * np + s.to]);
+                    match s.blocks {
+                        1 => tile_sums::<1>(table, x, &mut acc),
+                        2 => tile_sums::<2>(table, x, &mut acc),
+                        3 => tile_sums::<3>(table, x, &mut acc),
+                        _ => tile_sums::<TILE>(table, x, &mut acc),
                     }
                 }
-            }
-            if row.len() % 2 == 1 {
-                let r = &row[2 * pairs].0;
-                for (f, x) in x.iter().enumerate() {
-                    multiply_add(&mut pair[f], r, &x[2 * pairs].0);
+                for (r, a) in acc.iter().enumerate() {
+                    for lane in 0..BLOCK {
+                        let i = (tile * TILE + r) * BLOCK + lane;
+                        if i < rows {
+                            for (f, a) in a.iter().enumerate() {
+                                out[(p + 2 * i) * FIELDS + SUMMED_ROW[f]] = a[lane];
+                            }
+                        }
+                    }
                 }
-            }
-            let (first, second) = pair.split_at(SUMMED);
-            for ((dst, a), b) in lane.iter_mut().zip(first).zip(second) {
-                for ((d, a), b) in dst.0.iter_mut().zip(a).zip(b) {
-                    *d = a + b;
-                }
-            }
-        }
-        let out = &mut out[..nt * FIELDS];
-        for (n, a) in lanes[..nt * SUMMED].chunks_exact(SUMMED).enumerate() {
-            for (f, a) in a.iter().enumerate() {
-                let a = &a.0;
-                out[n * FIELDS + SUMMED_ROW[f]] =
-                    ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
             }
         }
         // ζ_x = ∂ζ/∂x (row 1 from row 0) and ∂w_w/∂x (row 3 from row 2): b_{n−1} = b_{n+1} +
@@ -329,14 +374,28 @@ fn dropped_entry(terms: usize) -> f64 {
     TAIL_TOLERANCE / (terms as f64).powi(3)
 }
 
-/// `a += r x`, lane by lane, fused (one rounding: a vector FMA where the caller is compiled
-/// with it, as the kernel's AVX2 and AVX-512 paths are, and the library's `fma` elsewhere, so
-/// every path gives the same bits).
+/// The first `R` row blocks of a register tile: for each component in order, `a += b x` with
+/// `b` its table entries and `x` its factor of each summed field, lane by lane and fused (one
+/// rounding: a vector FMA where the caller is compiled with it, as the kernel's AVX2 and
+/// AVX-512 paths are, and the library's `fma` elsewhere, so every path gives the same bits).
 #[inline(always)]
-fn multiply_add(a: &mut [f64; BLOCK], r: &[f64; BLOCK], x: &[f64; BLOCK]) {
-    for l in 0..BLOCK {
-        a[l] = r[l].mul_add(x[l], a[l]);
+fn tile_sums<const R: usize>(
+    table: &[Block],
+    x: [&[f64]; SUMMED],
+    acc: &mut [[[f64; BLOCK]; SUMMED]; TILE],
+) {
+    let mut a: [[[f64; BLOCK]; SUMMED]; R] = std::array::from_fn(|r| acc[r]);
+    let columns = table.chunks_exact(TILE).zip(x[0]).zip(x[1]).zip(x[2]);
+    for (((b, &x0), &x1), &x2) in columns {
+        for (a, b) in a.iter_mut().zip(b) {
+            for (a, x) in a.iter_mut().zip([x0, x1, x2]) {
+                for (a, b) in a.iter_mut().zip(&b.0) {
+                    *a = b.mul_add(x, *a);
+                }
+            }
+        }
     }
+    acc[..R].copy_from_slice(&a);
 }
 
 /// `J_0(c) … J_{n−1}(c)` for c ≥ 0 by Miller's backward recurrence (module docs), started at
@@ -419,12 +478,12 @@ mod tests {
         let (lo, hi) = (-0.5, 0.7);
         let e = SeaExpansion::new(&sea, lo, hi).expect("c_max ≈ 21 takes about 50 terms");
         assert!(e.terms > 30 && e.terms < 70, "{} terms", e.terms);
-        // The long waves' rows end early (module docs, "Triangle": about 60 % of the table
-        // for this sea); the sums below still hold to the tail's tolerance.
-        let full = e.terms * sea.components.div_ceil(BLOCK) * BLOCK;
+        // The long waves' sums end early (module docs, "Triangle": about three quarters of
+        // the table for this sea); the sums below still hold to the tail's tolerance.
+        let full = e.terms * sea.components;
         let summed = e.summed_entries();
         assert!(
-            summed < full * 3 / 4 && summed > full / 3,
+            summed < full * 17 / 20 && summed > full / 3,
             "{summed} of {full} entries"
         );
         let mut scratch = e.scratch();
