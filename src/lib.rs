@@ -36,7 +36,7 @@
 //! envelope: dynamics simulate equilibrium
 //! equilibrium: waves dynamics integrate roots simulate envelope
 //! stability: units waves strip dynamics integrate equilibrium run sweep calm io
-//! run: units waves model dynamics simulate envelope equilibrium stability analysis io
+//! run: units waves model strip dynamics simulate envelope equilibrium stability analysis io
 //! hydrostatics: hull strip equilibrium run io
 //! analysis:
 //! savitsky: units hull dynamics io

@@ -395,7 +395,8 @@ pub fn run_case_with_progress(
         let e: &Evaluation = s.evaluation;
         let y = s.state;
         let (cg_up, bow_up) = PlaningModel::upward_accelerations_g(bow_x, g, y[PITCH], e);
-        let zeta = wave.elevation_at(
+        let zeta = crate::strip::wave_elevation_m(
+            wave,
             case.speed_m_s * s.t_s,
             s.t_s,
             crate::waves::ramp(s.t_s, ramp_s),

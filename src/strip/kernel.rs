@@ -335,10 +335,10 @@ pub(super) fn body<const ALL: bool>(
         }
         // The case file refuses the depth decay in irregular seas (one e^{−k d} per component
         // would not factor out of the sums). The scratch is moved out of the thread-local and
-        // back (no allocation) so that the sums are compiled here, inside the instruction set's
-        // entry point.
+        // back (a box: allocated on a thread's first irregular evaluation, then only the pointer
+        // moves) so that the sums are compiled here, inside the instruction set's entry point.
         (Wave::Irregular(sea), _, lines) => {
-            let mut scratch = IRREGULAR.with(|c| c.take());
+            let mut scratch = IRREGULAR.with(|c| c.take()).unwrap_or_default();
             if !series_fields(inst, sea, strips, &mut scratch) {
                 match lines {
                     None => irregular_fields(inst, sea, strips, &mut scratch.fields),
@@ -350,7 +350,7 @@ pub(super) fn body<const ALL: bool>(
                 None => stations::<false, false, ALL, false, true>(inst, &k, strips, f),
                 Some(_) => stations::<false, false, ALL, true, true>(inst, &k, strips, f),
             };
-            IRREGULAR.with(|c| c.replace(scratch));
+            IRREGULAR.with(|c| c.replace(Some(scratch)));
             out
         }
     }
@@ -359,14 +359,15 @@ pub(super) fn body<const ALL: bool>(
 thread_local! {
     /// The irregular sea's scratch (see [`IrregularScratch`]): grown on a thread's first
     /// evaluation at a station count and sea, then reused (no allocation in later evaluations).
-    static IRREGULAR: std::cell::RefCell<IrregularScratch> = std::cell::RefCell::new(IrregularScratch::default());
+    /// Boxed, so that moving it out and back moves a pointer.
+    static IRREGULAR: std::cell::RefCell<Option<Box<IrregularScratch>>> = const { std::cell::RefCell::new(None) };
 }
 
 /// Forget the thread's Chebyshev series and its cached instants, so that the next evaluation
 /// forms them afresh (tests comparing instruction sets).
 #[cfg(test)]
 pub(super) fn forget_irregular_series() {
-    IRREGULAR.with(|c| *c.borrow_mut() = IrregularScratch::default());
+    IRREGULAR.with(|c| *c.borrow_mut() = None);
 }
 
 /// Instants whose series coefficients are kept (an RK4 step evaluates at two new instants,
@@ -382,6 +383,88 @@ struct SeriesKey {
     probe: [u64; 4],
     lo: u64,
     hi: u64,
+}
+
+impl SeriesKey {
+    fn new(sea: &crate::waves::IrregularSea, lo: f64, hi: f64) -> Self {
+        let nc = sea.components;
+        Self {
+            sea: sea as *const _ as usize,
+            components: nc,
+            probe: [
+                sea.amplitude_m[0].to_bits(),
+                sea.phase_rad[0].to_bits(),
+                sea.phase_rad[nc - 1].to_bits(),
+                sea.wavenumber_rad_m[nc - 1].to_bits(),
+            ],
+            lo: lo.to_bits(),
+            hi: hi.to_bits(),
+        }
+    }
+
+    /// Is this the key of `sea` over some interval?
+    fn of_sea(&self, sea: &crate::waves::IrregularSea) -> bool {
+        let any = Self::new(sea, 0.0, 0.0);
+        (self.sea, self.components, self.probe) == (any.sea, any.components, any.probe)
+    }
+}
+
+/// The elevation ζ (m, up) of `wave` at earth `x_m` and `t_s` with the ramp `(r, ṙ)`:
+/// [`Wave::elevation_at`]'s, except that for an irregular sea at an instant whose series
+/// coefficients this thread holds (the observer's at the CG: its instant is the step's last
+/// stage's) it is `r Σ_n C_n T_n(u)`, a few dozen multiply–adds instead of a sum over the
+/// components. The two agree to the series' tail and round-off (≈ 1e-15 of Σ|a_j|,
+/// `waves::chebyshev`).
+pub fn wave_elevation_m(wave: &Wave, x_m: f64, t_s: f64, ramp: (f64, f64)) -> f64 {
+    if let Wave::Irregular(sea) = wave
+        && let Some(z) = cached_elevation_m(sea, x_m, t_s)
+    {
+        return ramp.0 * z;
+    }
+    wave.elevation_at(x_m, t_s, ramp)
+}
+
+/// The unramped ζ at `(x_m, t_s)` from this thread's series of `sea`, when it holds that
+/// instant's coefficients for an interval centred at `x_m + centre` (the CG's x, as the kernel
+/// forms them) and `x_m` lies in it.
+pub(super) fn cached_elevation_m(
+    sea: &crate::waves::IrregularSea,
+    x_m: f64,
+    t_s: f64,
+) -> Option<f64> {
+    IRREGULAR.with(|c| {
+        let held = c.try_borrow().ok()?;
+        let scratch = held.as_ref()?;
+        if !scratch.key?.of_sea(sea) {
+            return None;
+        }
+        let series = scratch.series.as_ref()?;
+        let x_centre = x_m + series.centre_m;
+        let at = Some((t_s.to_bits(), x_centre.to_bits()));
+        let (_, coeffs) = scratch.levels.iter().find(|l| l.0 == at)?;
+        let u = (x_m - x_centre) / series.half_width_m;
+        if u.is_nan() || u.abs() > 1.0 {
+            return None;
+        }
+        // Σ C_{0,n} T_n(u) by T_{n+1} = 2u T_n − T_{n−1}, fused as `chebyshev_chunks`.
+        let zeta = coeffs[..series.terms * crate::waves::chebyshev::FIELDS]
+            .iter()
+            .step_by(crate::waves::chebyshev::FIELDS);
+        let (mut t_prev, mut t_cur, mut sum) = (1.0, u, 0.0);
+        for (n, &c) in zeta.enumerate() {
+            let t = match n {
+                0 => 1.0,
+                1 => u,
+                _ => {
+                    let t_next = (u + u).mul_add(t_cur, -t_prev);
+                    (t_prev, t_cur) = (t_cur, t_next);
+                    t_next
+                }
+            };
+            sum = if n == 0 { c } else { c.mul_add(t, sum) };
+        }
+        Some(sum)
+    })
 }
 
 /// The coefficients at one instant, `(t bits, x_c bits)` (none yet: `None`).
@@ -445,18 +528,7 @@ fn series_fields(
     let lo = xs[0].min(xs[0] * cos_max) - reach * SERIES_SIN_THETA;
     let hi = xs[n - 1].max(xs[n - 1] * cos_max) + reach * SERIES_SIN_THETA;
     let nc = sea.components;
-    let key = SeriesKey {
-        sea: sea as *const _ as usize,
-        components: nc,
-        probe: [
-            sea.amplitude_m[0].to_bits(),
-            sea.phase_rad[0].to_bits(),
-            sea.phase_rad[nc - 1].to_bits(),
-            sea.wavenumber_rad_m[nc - 1].to_bits(),
-        ],
-        lo: lo.to_bits(),
-        hi: hi.to_bits(),
-    };
+    let key = SeriesKey::new(sea, lo, hi);
     if scratch.key != Some(key) {
         scratch.key = Some(key);
         scratch.series = SeaExpansion::new(sea, lo, hi);
@@ -493,43 +565,67 @@ fn series_fields(
     };
     let coeffs = &scratch.levels[slot].1;
     let n_pad = n.div_ceil(LANES) * LANES;
+    // Every value is written below, so the buffer is only sized (not cleared).
     let buf = &mut scratch.fields;
-    buf.clear();
     buf.resize(N_FIELDS * n_pad, 0.0);
     let inv_half = 1.0 / series.half_width_m;
-    // Two chunks at a time (`chebyshev_chunks`), a last odd chunk alone; the padding repeats
-    // the last station.
-    let station_u = |j: usize| -> f64 {
-        let j = j.min(n - 1);
-        let below = match lines {
-            None => inst.vcg_m,
-            Some(g) => inst.vcg_m - g.keel_height_m[j],
-        };
-        // u = (x' cosθ + (VCG − z_k) sinθ − x_c)/H.
-        ((xs[j] * ct + below * st) - series.centre_m) * inv_half
-    };
+    // The stations' u = (x' cosθ + (VCG − z_k) sinθ − x_c)/H in a pass of their own (it
+    // vectorises), parked in the last row (ζ_t), which each chunk's store overwrites only after
+    // its u has been read; the padding repeats the last station.
+    {
+        let u = &mut buf[5 * n_pad..6 * n_pad];
+        match lines {
+            None => {
+                for (u, x) in u.iter_mut().zip(xs) {
+                    *u = ((x * ct + inst.vcg_m * st) - series.centre_m) * inv_half;
+                }
+            }
+            Some(g) => {
+                for ((u, x), z) in u.iter_mut().zip(xs).zip(&g.keel_height_m) {
+                    *u = ((x * ct + (inst.vcg_m - z) * st) - series.centre_m) * inv_half;
+                }
+            }
+        }
+        let last = u[n - 1];
+        u[n..].fill(last);
+    }
     let coeffs = &coeffs[..nt * FIELDS];
-    let mut store = |j0: usize, acc: &[[V; FIELDS]]| {
-        for (h, acc) in acc.iter().enumerate() {
+    // The ramp (as `apply_ramp`): ζ = r Z, ζ_x = r Z_x, w_w = r W, w_x = r W_x,
+    // w_t = r W_t + ṙ W, and ζ_t = −r W + ṙ Z in the last row.
+    let (r, r_dot) = inst.ramp;
+    let store = |buf: &mut [f64], j0: usize, acc: &[[V; FIELDS]]| {
+        for (h, [z, z_x, w, w_x, w_t]) in acc.iter().enumerate() {
             let j = j0 + h * LANES;
-            for (f, a) in acc.iter().enumerate() {
-                buf[f * n_pad + j..f * n_pad + j + LANES].copy_from_slice(a);
+            let mut rows = buf.chunks_exact_mut(n_pad).map(|row| -> &mut V {
+                (&mut row[j..j + LANES]).try_into().expect("chunk of LANES")
+            });
+            let mut next = || rows.next().expect("N_FIELDS rows");
+            let [o_z, o_zx, o_w, o_wx, o_wt, o_zt] = std::array::from_fn(|_| next());
+            for l in 0..LANES {
+                o_z[l] = r * z[l];
+                o_zx[l] = z_x[l] * r;
+                o_w[l] = r * w[l];
+                o_wx[l] = w_x[l] * r;
+                o_wt[l] = r * w_t[l] + r_dot * w[l];
+                o_zt[l] = -r * w[l] + r_dot * z[l];
             }
         }
     };
+    let u_at = |buf: &[f64], j0: usize| -> V {
+        buf[5 * n_pad + j0..5 * n_pad + j0 + LANES]
+            .try_into()
+            .expect("chunk of LANES")
+    };
+    // Two chunks at a time (`chebyshev_chunks`), a last odd chunk alone.
     let paired = n_pad / (2 * LANES) * (2 * LANES);
     for j0 in (0..paired).step_by(2 * LANES) {
-        let u: [V; 2] = [
-            std::array::from_fn(|l| station_u(j0 + l)),
-            std::array::from_fn(|l| station_u(j0 + LANES + l)),
-        ];
-        store(j0, &chebyshev_chunks(coeffs, u));
+        let u: [V; 2] = [u_at(buf, j0), u_at(buf, j0 + LANES)];
+        store(buf, j0, &chebyshev_chunks(coeffs, u));
     }
     if paired < n_pad {
-        let u: [V; 1] = [std::array::from_fn(|l| station_u(paired + l))];
-        store(paired, &chebyshev_chunks(coeffs, u));
+        let u: [V; 1] = [u_at(buf, paired)];
+        store(buf, paired, &chebyshev_chunks(coeffs, u));
     }
-    apply_ramp(buf, n_pad, inst.ramp);
     true
 }
 

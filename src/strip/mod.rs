@@ -14,6 +14,7 @@ mod simd;
 pub mod transom;
 
 pub use integrals::{ForceIntegrals, Needed, distribution, integrate, integrate_by_node};
+pub use kernel::wave_elevation_m;
 pub use pieces::GaussPieces;
 pub use quadrature::{Quadrature, QuadratureChoice, UniformStrips};
 pub use section::{SectionForces, Snapshot, section_forces};

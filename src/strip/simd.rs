@@ -206,6 +206,61 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn the_elevation_from_a_held_series_equals_the_direct_sum() {
+        // After an evaluation at t the thread holds that instant's coefficients, and the
+        // elevation at the CG comes from the series: equal to the direct sum over the
+        // components to the tail and round-off (1e-15 of Σ|a_j| each, taken 10× wider). At an
+        // instant not held it is the direct sum itself, bit for bit.
+        use crate::strip::wave_elevation_m;
+        use crate::waves::{IrregularSea, Spectrum};
+        let mut model = preset_b_like(100, ModelOptions::default());
+        let sea = std::sync::Arc::new(IrregularSea::from_spectrum(
+            Spectrum::PiersonMoskowitz {
+                significant_height_m: 0.05,
+                peak_period_s: 1.4,
+            },
+            203,
+            5,
+            2.0,
+            18.0,
+            model.water.gravity_m_s2,
+        ));
+        let sum_a: f64 = sea.amplitude_m.iter().sum();
+        model.wave = Wave::Irregular(sea.clone());
+        let Quadrature::Uniform(strips) = &model.quadrature else {
+            unreachable!("PlaningModel::new builds uniform strips")
+        };
+        let ramp = (0.75, 0.1);
+        for i in 0..8 {
+            let t = 0.3 + 2.7 * i as f64;
+            let inst = model.snapshot(t, &[-0.02, 0.07, 0.1, -0.3]);
+            super::super::kernel::forget_irregular_series();
+            let x = inst.x_g_m;
+            let alone = model.wave.elevation_at(x, t, ramp);
+            let cached = || super::super::kernel::cached_elevation_m(&sea, x, t);
+            assert!(cached().is_none());
+            assert_eq!(
+                wave_elevation_m(&model.wave, x, t, ramp).to_bits(),
+                alone.to_bits()
+            );
+            integrate_uniform::<false>(&inst, &model.hull, strips);
+            assert!(cached().is_some(), "t {t}: the series holds this instant");
+            let held = wave_elevation_m(&model.wave, x, t, ramp);
+            assert_eq!(held.to_bits(), (ramp.0 * cached().unwrap()).to_bits());
+            assert!(
+                (held - alone).abs() < 1e-14 * sum_a,
+                "t {t}: {held} vs {alone}"
+            );
+            let later = t + 0.001;
+            assert!(super::super::kernel::cached_elevation_m(&sea, x, later).is_none());
+            assert_eq!(
+                wave_elevation_m(&model.wave, x, later, ramp).to_bits(),
+                model.wave.elevation_at(x, later, ramp).to_bits()
+            );
+        }
+    }
 }
 
 #[cfg(test)]
