@@ -496,8 +496,9 @@ const SERIES_SIN_THETA: f64 = 0.5;
 /// `scratch.fields` (ramped) and returns true; false when the series does not apply or costs
 /// more than the station-by-station rotation (prism only: a hull with lines always takes it).
 ///
-/// Cost model, multiply–adds per evaluation: the series `N (5 N_c / 2 + 6 n)` (five sums of
-/// N_c components per term at each new instant, two evaluations per instant in RK4; then per
+/// Cost model, multiply–adds per evaluation: the series `N (5 N_c / 2 + 6 n)` (a bound on the
+/// coefficients' share: three sums over at most N_c components per term at each new instant,
+/// shared by the two evaluations per instant in RK4, plus the trigonometric factors; then per
 /// station and term one Chebyshev recurrence step and five products) against the rotation's
 /// `8 n N_c` (a complex rotation and five products per station and component).
 #[inline(always)]
