@@ -575,15 +575,16 @@ fn series_fields(
     // its u has been read; the padding repeats the last station.
     {
         let u = &mut buf[5 * n_pad..6 * n_pad];
+        let u_of = |x: f64, below: f64| ((x * ct + below * st) - series.centre_m) * inv_half;
         match lines {
             None => {
                 for (u, x) in u.iter_mut().zip(xs) {
-                    *u = ((x * ct + inst.vcg_m * st) - series.centre_m) * inv_half;
+                    *u = u_of(*x, inst.vcg_m);
                 }
             }
             Some(g) => {
                 for ((u, x), z) in u.iter_mut().zip(xs).zip(&g.keel_height_m) {
-                    *u = ((x * ct + (inst.vcg_m - z) * st) - series.centre_m) * inv_half;
+                    *u = u_of(*x, inst.vcg_m - z);
                 }
             }
         }
@@ -591,24 +592,20 @@ fn series_fields(
         u[n..].fill(last);
     }
     let coeffs = &coeffs[..nt * FIELDS];
-    // The ramp (as `apply_ramp`): ζ = r Z, ζ_x = r Z_x, w_w = r W, w_x = r W_x,
-    // w_t = r W_t + ṙ W, and ζ_t = −r W + ṙ Z in the last row.
-    let (r, r_dot) = inst.ramp;
+    // Each chunk is stored ramped ([`ramped`]), ζ_t in the last row.
     let store = |buf: &mut [f64], j0: usize, acc: &[[V; FIELDS]]| {
-        for (h, [z, z_x, w, w_x, w_t]) in acc.iter().enumerate() {
+        for (h, sums) in acc.iter().enumerate() {
             let j = j0 + h * LANES;
             let mut rows = buf.chunks_exact_mut(n_pad).map(|row| -> &mut V {
                 (&mut row[j..j + LANES]).try_into().expect("chunk of LANES")
             });
             let mut next = || rows.next().expect("N_FIELDS rows");
-            let [o_z, o_zx, o_w, o_wx, o_wt, o_zt] = std::array::from_fn(|_| next());
+            let mut out: [&mut V; N_FIELDS] = std::array::from_fn(|_| next());
             for l in 0..LANES {
-                o_z[l] = r * z[l];
-                o_zx[l] = z_x[l] * r;
-                o_w[l] = r * w[l];
-                o_wx[l] = w_x[l] * r;
-                o_wt[l] = r * w_t[l] + r_dot * w[l];
-                o_zt[l] = -r * w[l] + r_dot * z[l];
+                let fields = ramped(inst.ramp, std::array::from_fn(|f| sums[f][l]));
+                for (o, v) in out.iter_mut().zip(fields) {
+                    o[l] = v;
+                }
             }
         }
     };
@@ -710,23 +707,36 @@ fn direct_fields(
     apply_ramp(buf, n_pad, inst.ramp);
 }
 
-/// Ramp the unramped sums in rows 0–4 of `buf` (Z, Z_x, W, W_x, W_t) into the fields:
-/// ζ = r Z, ζ_x = r Z_x, ζ_t = −r W + ṙ Z, w_w = r W, w_x = r W_x, w_t = r W_t + ṙ W (as
-/// `Wave::at`); ζ_t goes in the sixth row.
+/// Ramp the unramped sums in rows 0–4 of `buf` (Z, Z_x, W, W_x, W_t) into the fields
+/// ([`ramped`]); ζ_t goes in the sixth row.
 #[inline(always)]
-fn apply_ramp(buf: &mut Vec<f64>, n_pad: usize, (r, r_dot): (f64, f64)) {
+fn apply_ramp(buf: &mut Vec<f64>, n_pad: usize, ramp: (f64, f64)) {
     buf.truncate(5 * n_pad);
     buf.resize(N_FIELDS * n_pad, 0.0);
     let (head, zt) = buf.split_at_mut(5 * n_pad);
     for i in 0..n_pad {
-        let (z, w) = (head[i], head[2 * n_pad + i]);
-        zt[i] = -r * w + r_dot * z;
-        head[i] = r * z;
-        head[n_pad + i] *= r;
-        head[2 * n_pad + i] = r * w;
-        head[3 * n_pad + i] *= r;
-        head[4 * n_pad + i] = r * head[4 * n_pad + i] + r_dot * w;
+        let sums = std::array::from_fn(|f| head[f * n_pad + i]);
+        let fields = ramped(ramp, sums);
+        for (f, v) in fields[..5].iter().enumerate() {
+            head[f * n_pad + i] = *v;
+        }
+        zt[i] = fields[5];
     }
+}
+
+/// The ramped fields ζ, ζ_x, w_w, w_x, w_t, ζ_t (rows of [`N_FIELDS`]) from the unramped sums
+/// Z, Z_x, W, W_x, W_t and the ramp `(r, ṙ)`: ζ = r Z, ζ_x = r Z_x, w_w = r W, w_x = r W_x,
+/// w_t = r W_t + ṙ W, ζ_t = −r W + ṙ Z (as `Wave::at`).
+#[inline(always)]
+fn ramped((r, r_dot): (f64, f64), [z, z_x, w, w_x, w_t]: [f64; 5]) -> [f64; N_FIELDS] {
+    [
+        r * z,
+        z_x * r,
+        r * w,
+        w_x * r,
+        r * w_t + r_dot * w,
+        -r * w + r_dot * z,
+    ]
 }
 
 /// Rows of the irregular fields: ζ, ζ_x, ζ_t, w_w, ∂w_w/∂x, ∂w_w/∂t (ramped, as `WavePoint`).

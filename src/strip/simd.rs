@@ -79,6 +79,21 @@ mod tests {
         PlaningModel::new(hull, water, 6.0, wave, options, sections, 1.2)
     }
 
+    /// A Pierson–Moskowitz sea of 203 components from 2 to 18 rad/s (H_1/3 0.05 m, T_p 1.4 s).
+    fn test_sea(model: &PlaningModel) -> crate::waves::IrregularSea {
+        crate::waves::IrregularSea::from_spectrum(
+            crate::waves::Spectrum::PiersonMoskowitz {
+                significant_height_m: 0.05,
+                peak_period_s: 1.4,
+            },
+            203,
+            5,
+            2.0,
+            18.0,
+            model.water.gravity_m_s2,
+        )
+    }
+
     fn bits(f: &ForceIntegrals) -> Vec<u64> {
         serde_json::to_value(f)
             .unwrap()
@@ -157,21 +172,10 @@ mod tests {
         // round-off (≈ 1e-14 of the sums; forces are sums of 100 stations: 1e-11 relative),
         // and every instruction set gives the same bits.
         use crate::strip::integrals::integrate_by_node;
-        use crate::waves::{IrregularSea, Spectrum};
         // 100 stations take the series, 12 the rotation (cheaper there by the cost model).
         for sections in [100, 12] {
             let mut model = preset_b_like(sections, ModelOptions::default());
-            let sea = IrregularSea::from_spectrum(
-                Spectrum::PiersonMoskowitz {
-                    significant_height_m: 0.05,
-                    peak_period_s: 1.4,
-                },
-                203,
-                5,
-                2.0,
-                18.0,
-                model.water.gravity_m_s2,
-            );
+            let sea = test_sea(&model);
             model.wave = Wave::Irregular(std::sync::Arc::new(sea));
             let Quadrature::Uniform(strips) = &model.quadrature else {
                 unreachable!("PlaningModel::new builds uniform strips")
@@ -214,19 +218,8 @@ mod tests {
         // components to the tail and round-off (1e-15 of Σ|a_j| each, taken 10× wider). At an
         // instant not held it is the direct sum itself, bit for bit.
         use crate::strip::wave_elevation_m;
-        use crate::waves::{IrregularSea, Spectrum};
         let mut model = preset_b_like(100, ModelOptions::default());
-        let sea = std::sync::Arc::new(IrregularSea::from_spectrum(
-            Spectrum::PiersonMoskowitz {
-                significant_height_m: 0.05,
-                peak_period_s: 1.4,
-            },
-            203,
-            5,
-            2.0,
-            18.0,
-            model.water.gravity_m_s2,
-        ));
+        let sea = std::sync::Arc::new(test_sea(&model));
         let sum_a: f64 = sea.amplitude_m.iter().sum();
         model.wave = Wave::Irregular(sea.clone());
         let Quadrature::Uniform(strips) = &model.quadrature else {
