@@ -446,12 +446,21 @@ pub(super) fn cached_elevation_m(
         if u.is_nan() || u.abs() > 1.0 {
             return None;
         }
-        // Σ C_{0,n} T_n(u) by T_{n+1} = 2u T_n − T_{n−1}, fused as `chebyshev_chunks`.
         let zeta = coeffs[..series.terms * crate::waves::chebyshev::FIELDS]
             .iter()
             .step_by(crate::waves::chebyshev::FIELDS);
+        Some(chebyshev_sum(zeta, u))
+    })
+}
+
+/// `Σ_n c_n T_n(u)` by `T_{n+1} = 2u T_n − T_{n−1}`, fused as [`chebyshev_chunks`] (the same
+/// bits): compiled with FMA where the CPU has it, since outside the kernel's vector code
+/// `f64::mul_add` is a call to the library's `fma` (3 % of an irregular run, perf).
+fn chebyshev_sum<'a>(c: impl Iterator<Item = &'a f64>, u: f64) -> f64 {
+    #[inline(always)]
+    fn body<'a>(c: impl Iterator<Item = &'a f64>, u: f64) -> f64 {
         let (mut t_prev, mut t_cur, mut sum) = (1.0, u, 0.0);
-        for (n, &c) in zeta.enumerate() {
+        for (n, &c) in c.enumerate() {
             let t = match n {
                 0 => 1.0,
                 1 => u,
@@ -463,8 +472,20 @@ pub(super) fn cached_elevation_m(
             };
             sum = if n == 0 { c } else { c.mul_add(t, sum) };
         }
-        Some(sum)
-    })
+        sum
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "fma")]
+    fn with_fma<'a>(c: impl Iterator<Item = &'a f64>, u: f64) -> f64 {
+        body(c, u)
+    }
+    #[cfg(target_arch = "x86_64")]
+    if crate::simd::simd_path() != crate::simd::SimdPath::Portable {
+        // SAFETY: the AVX2 and AVX-512 paths are only chosen when the CPU reports FMA
+        // (`simd::widest`).
+        return unsafe { with_fma(c, u) };
+    }
+    body(c, u)
 }
 
 /// The coefficients at one instant, `(t bits, x_c bits)` (none yet: `None`).
@@ -592,37 +613,29 @@ fn series_fields(
         u[n..].fill(last);
     }
     let coeffs = &coeffs[..nt * FIELDS];
-    // Each chunk is stored ramped ([`ramped`]), ζ_t in the last row.
-    let store = |buf: &mut [f64], j0: usize, acc: &[[V; FIELDS]]| {
-        for (h, sums) in acc.iter().enumerate() {
-            let j = j0 + h * LANES;
-            let mut rows = buf.chunks_exact_mut(n_pad).map(|row| -> &mut V {
-                (&mut row[j..j + LANES]).try_into().expect("chunk of LANES")
-            });
-            let mut next = || rows.next().expect("N_FIELDS rows");
-            let mut out: [&mut V; N_FIELDS] = std::array::from_fn(|_| next());
-            for l in 0..LANES {
-                let fields = ramped(inst.ramp, std::array::from_fn(|f| sums[f][l]));
-                for (o, v) in out.iter_mut().zip(fields) {
-                    o[l] = v;
-                }
-            }
-        }
-    };
     let u_at = |buf: &[f64], j0: usize| -> V {
         buf[5 * n_pad + j0..5 * n_pad + j0 + LANES]
             .try_into()
             .expect("chunk of LANES")
     };
-    // Two chunks at a time (`chebyshev_chunks`), a last odd chunk alone.
+    // Two chunks at a time (`chebyshev_chunks`), a last odd chunk alone; each chunk stored
+    // ramped, ζ_t in the last row.
     let paired = n_pad / (2 * LANES) * (2 * LANES);
     for j0 in (0..paired).step_by(2 * LANES) {
         let u: [V; 2] = [u_at(buf, j0), u_at(buf, j0 + LANES)];
-        store(buf, j0, &chebyshev_chunks(coeffs, u));
+        for (h, sums) in chebyshev_chunks(coeffs, u).iter().enumerate() {
+            store_ramped(buf, n_pad, j0 + h * LANES, inst.ramp, sums);
+        }
     }
     if paired < n_pad {
         let u: [V; 1] = [u_at(buf, paired)];
-        store(buf, paired, &chebyshev_chunks(coeffs, u));
+        store_ramped(
+            buf,
+            n_pad,
+            paired,
+            inst.ramp,
+            &chebyshev_chunks(coeffs, u)[0],
+        );
     }
     true
 }
@@ -737,6 +750,30 @@ fn ramped((r, r_dot): (f64, f64), [z, z_x, w, w_x, w_t]: [f64; 5]) -> [f64; N_FI
         r * w_t + r_dot * w,
         -r * w + r_dot * z,
     ]
+}
+
+/// One chunk of the series' unramped sums stored [`ramped`] at stations `j ..` of each of the
+/// [`N_FIELDS`] rows (row f at `f · n_pad ..`). A function of its own, inlined, so that it
+/// compiles into the caller's vector code: as a closure it stayed out of line and scalar, with
+/// a division per chunk for its row iterator (9 % of an irregular run, perf).
+#[inline(always)]
+fn store_ramped(
+    buf: &mut [f64],
+    n_pad: usize,
+    j: usize,
+    ramp: (f64, f64),
+    sums: &[V; crate::waves::chebyshev::FIELDS],
+) {
+    let mut out = [[0.0; LANES]; N_FIELDS];
+    for l in 0..LANES {
+        let fields = ramped(ramp, std::array::from_fn(|f| sums[f][l]));
+        for (o, v) in out.iter_mut().zip(fields) {
+            o[l] = v;
+        }
+    }
+    for (f, o) in out.iter().enumerate() {
+        buf[f * n_pad + j..][..LANES].copy_from_slice(o);
+    }
 }
 
 /// Rows of the irregular fields: ζ, ζ_x, ζ_t, w_w, ∂w_w/∂x, ∂w_w/∂t (ramped, as `WavePoint`).
