@@ -35,7 +35,9 @@
 //! - **Irregular seas.** The sea's five kinematic sums at every station come from its
 //!   Chebyshev series along the keel (`waves::chebyshev`): the coefficients depend on the
 //!   instant only and are kept for the evaluations at the same time (RK4's middle stages, its
-//!   last stage and the observer); each station then takes one Chebyshev recurrence at its own
+//!   last stage and the observer), and along the run's line `x_G = U t` come from the time
+//!   window holding the instant (a Chebyshev series in time, formed once per window); each
+//!   station then takes one Chebyshev recurrence at its own
 //!   keel point, z_k included, so hulls with lines need nothing more. Where the series does not
 //!   apply (|sinθ| > 0.5, waves too short for [`MAX_TERMS`](crate::waves::chebyshev::MAX_TERMS))
 //!   or costs more, a prism rotates each component's phase from station to station and a hull
@@ -504,6 +506,11 @@ struct IrregularScratch {
     /// Coefficients at recent instants: `(t bits, x_c bits)` and terms × FIELDS values.
     levels: [Level; LEVELS],
     next: usize,
+    /// The series' time windows for the speed whose bits they hold (`None` inside when the
+    /// sea has none), the window whose terms `window_terms` holds.
+    windows: Option<(u64, Option<crate::waves::chebyshev::TimeWindows>)>,
+    window: Option<i64>,
+    window_terms: Vec<f64>,
 }
 
 /// Largest |sinθ| the series' interval covers (30°); beyond it the stations are summed
@@ -521,7 +528,9 @@ const SERIES_SIN_THETA: f64 = 0.5;
 /// coefficients' share: three sums over at most N_c components per term at each new instant,
 /// shared by the two evaluations per instant in RK4, plus the trigonometric factors; then per
 /// station and term one Chebyshev recurrence step and five products) against the rotation's
-/// `8 n N_c` (a complex rotation and five products per station and component).
+/// `8 n N_c` (a complex rotation and five products per station and component). The bound
+/// holds with or without time windows, which only make the coefficients cheaper where
+/// instants are dense (`waves::chebyshev`, "Windows").
 #[inline(always)]
 fn series_fields(
     inst: &Snapshot,
@@ -557,6 +566,7 @@ fn series_fields(
         for level in &mut scratch.levels {
             level.0 = None;
         }
+        (scratch.windows, scratch.window) = (None, None);
         if let Some(s) = &scratch.series {
             scratch.scratch = s.scratch();
             for level in &mut scratch.levels {
@@ -580,7 +590,30 @@ fn series_fields(
             let i = scratch.next;
             scratch.next = (i + 1) % LEVELS;
             let level = &mut scratch.levels[i];
-            series.coefficients(sea, x_centre, inst.t_s, &mut scratch.scratch, &mut level.1);
+            // Along the run's line `x_G = U t` the coefficients come from the instant's time
+            // window (`waves::chebyshev`, "Windows"), elsewhere from the components directly.
+            let speed = inst.speed_m_s;
+            let on_line = inst.x_g_m.to_bits() == (speed * inst.t_s).to_bits();
+            if on_line && scratch.windows.as_ref().map(|w| w.0) != Some(speed.to_bits()) {
+                scratch.windows = Some((speed.to_bits(), series.time_windows(sea, speed)));
+                scratch.window = None;
+            }
+            match scratch.windows.as_ref().and_then(|w| w.1.as_ref()) {
+                Some(windows) if on_line => {
+                    let index = windows.index(inst.t_s);
+                    if scratch.window != Some(index) {
+                        let terms = &mut scratch.window_terms;
+                        series.window(sea, windows, index, &mut scratch.scratch, terms);
+                        scratch.window = Some(index);
+                    }
+                    let terms = &scratch.window_terms;
+                    let (t, work) = (inst.t_s, &mut scratch.scratch);
+                    series.from_window(windows, index, terms, t, work, &mut level.1);
+                }
+                _ => {
+                    series.coefficients(sea, x_centre, inst.t_s, &mut scratch.scratch, &mut level.1)
+                }
+            }
             level.0 = Some(at);
             i
         }

@@ -1,5 +1,6 @@
 //! The irregular sea along a stretch of keel as a Chebyshev series in x, one series per
-//! instant (MODEL.md, "Irregular head seas"; the speed-up of issue 13).
+//! instant, its coefficients themselves Chebyshev series in time over short windows (MODEL.md,
+//! "Irregular head seas"; the speed-up of issue 13).
 //!
 //! Over an interval `x ∈ [x_c − H, x_c + H]`, with `u = (x − x_c)/H ∈ [−1, 1]` and
 //! `c_j = k_j H`, each component's phase is `ψ_j = Ψ_j + c_j u` with `Ψ_j = k_j x_c + ω_j t + φ_j`,
@@ -37,6 +38,26 @@
 //! TAIL_TOLERANCE Σ_j |w_j| / H`, within the tail's bound above wherever c_max ≥ 1. For a
 //! Pierson–Moskowitz sea from ω_p/2 to 4 ω_p this is about three quarters of the full table's
 //! multiply–adds (blocks of eight rows, each a multiple of sixteen terms, are kept whole).
+//!
+//! Windows: along a run the interval's centre advances with the body, `x_c = U t + x_0`, so
+//! `Ψ_j(t) = Ψ_j(t_w) + Ω_j (t − t_w)` with the encounter frequency `Ω_j = ω_j + k_j U`, and
+//! over a window `|t − t_w| ≤ τ` the same expansion in `s = (t − t_w)/τ`,
+//! `e^{iΩ_j (t − t_w)} = Σ_m ε_m iᵐ J_m(Ω_j τ) T_m(s)`, makes every coefficient a Chebyshev
+//! series in time: `C_{f,n}(t) = Σ_m D_{f,n,m} T_m(s)`, where `D_{·,·,m}` are the sums above
+//! with `e^{iΨ_j}` replaced by `iᵐ ε_m J_m(Ω_j τ) e^{iΨ_j(t_w)}` ([`TimeWindows`]). A window
+//! costs M of those sums (fewer in effect: a component's `J_m(Ω_j τ)` is negligible once m
+//! passes its encounter phase `Ω_j τ`, and the slow components, first in the sea, are left
+//! out of such terms) and one `sin_cos` per component; each instant in it then costs
+//! `3 N M` multiply–adds instead of `3 N N_c` and `N_c` `sin_cos`. The windows are fixed in
+//! time (window w is `[2wτ, 2(w+1)τ)`), τ = [`WINDOW_PHASE_RAD`]` / Ω_max`, so an instant's
+//! coefficients depend on the instant alone, not on which instants came before. M is cut
+//! where the tail `Σ_{m≥M} ε_m |J_m(Ω_max τ)|` falls below `δ_t = TAIL_TOLERANCE / (2N)`,
+//! and a term's components are left out only before its first amplitude `ε_m |J_m(Ω_j τ)|`
+//! of at least `δ_t / M`. Each moves a coefficient `C_n` by at most `δ_t ε_n |J_n(c_j)|` per
+//! unit weight, so the N-term series by at most `δ_t Σ_n ε_n |J_n(c_j)| ≤ 2N δ_t`: together at
+//! most `2 TAIL_TOLERANCE Σ_j |w_j|`, twice the bound above (the slopes `k_max` times that, by
+//! Cauchy–Schwarz with `Σ_n n² J_n(c)² = c²/2`). For preset B at V/√L 6 in a Pierson–Moskowitz sea to 4 ω_p,
+//! `Ω_max ≈ 215 rad/s`, τ ≈ 19 ms (a window of 37 RK4 steps of 1 ms, 74 instants) and M = 25.
 //!
 //! Bessel functions by Miller's backward recurrence `J_{n−1} = (2n/c) J_n − J_{n+1}`, normalised
 //! by `J_0 + 2 Σ_k J_{2k} = 1` (A&S 9.1.27, 9.1.46, 9.12; stable for every n below the start).
@@ -130,6 +151,11 @@ pub struct SeriesScratch {
     /// The weighted trigonometric factors of even and odd terms, `field · blocks + block`.
     even: Vec<Block>,
     odd: Vec<Block>,
+    /// A time window's amplitudes `iᵐ ε_m J_m(d_j) e^{iΨ_j}`, real and imaginary parts.
+    re: Vec<Block>,
+    im: Vec<Block>,
+    /// The three summed rows, `n · SUMMED + f`.
+    summed: Vec<f64>,
 }
 
 /// Terms n of parity p below `terms`: p, p + 2, …
@@ -251,6 +277,9 @@ impl SeaExpansion {
             cos: zeros(self.blocks),
             even: zeros(SUMMED * self.blocks),
             odd: zeros(SUMMED * self.blocks),
+            re: zeros(self.blocks),
+            im: zeros(self.blocks),
+            summed: vec![0.0; SUMMED * self.terms],
         }
     }
 
@@ -265,18 +294,27 @@ impl SeaExpansion {
         scratch: &mut SeriesScratch,
         out: &mut [f64],
     ) {
-        use super::sincos::{REDUCTION_LIMIT, sin_cos_reduced};
-        let (nb, nt) = (self.blocks, self.terms);
+        self.phases(sea, x_centre_m, t_s, scratch);
         let SeriesScratch {
             sin,
             cos,
             even,
             odd,
+            summed,
+            ..
         } = scratch;
-        // (sin Ψ_j, cos Ψ_j), branch-free so that it vectorises (the padding keeps its zeros,
-        // against zero weights); arguments past the reduction's range (records hours long)
-        // then take the library's.
-        let (sn, cs) = (flat_mut(sin), flat_mut(cos));
+        summed.resize(SUMMED * self.terms, 0.0);
+        self.products(sea, flat(cos), flat(sin), 0, even, odd, summed);
+        self.finish(summed, out);
+    }
+
+    /// `(sin Ψ_j, cos Ψ_j)` into the scratch, `Ψ_j = k_j x_c + ω_j t + φ_j`, branch-free so that
+    /// it vectorises (the padding keeps its zeros, against zero weights); arguments past the
+    /// reduction's range (records hours long) then take the library's.
+    #[inline(always)]
+    fn phases(&self, sea: &IrregularSea, x_centre_m: f64, t_s: f64, scratch: &mut SeriesScratch) {
+        use super::sincos::{REDUCTION_LIMIT, sin_cos_reduced};
+        let (sn, cs) = (flat_mut(&mut scratch.sin), flat_mut(&mut scratch.cos));
         let args = sea
             .wavenumber_rad_m
             .iter()
@@ -297,18 +335,36 @@ impl SeaExpansion {
                 }
             }
         }
-        let (sn, cs): (&[f64], &[f64]) = (sn, cs);
-        // Per field the weight times, for even n, cos Ψ (cosine sums: Re iⁿe^{iΨ} = s_n cos Ψ)
-        // or sin Ψ (sine sums: s_n sin Ψ), and for odd n −sin Ψ (cosine) or cos Ψ (sine), at
+    }
+
+    /// The three summed rows `summed[n · SUMMED + f]` of the series for components whose
+    /// `e^{iΨ_j}` is replaced by `re_j + i im_j` (so `cos Ψ_j, sin Ψ_j` give the instant's
+    /// coefficients, and a time window's amplitudes give its terms, [`TimeWindows`]);
+    /// components before `first` are left out (their entries are negligible, "Windows").
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn products(
+        &self,
+        sea: &IrregularSea,
+        re: &[f64],
+        im: &[f64],
+        first: usize,
+        even: &mut [Block],
+        odd: &mut [Block],
+        summed: &mut [f64],
+    ) {
+        let (nb, nt) = (self.blocks, self.terms);
+        // Per field the weight times, for even n, Re z (cosine sums: Re iⁿ z = s_n Re z)
+        // or Im z (sine sums: s_n Im z), and for odd n −Im z (cosine) or Re z (sine), at
         // block `field · blocks + b` of `even` and `odd`.
         let (even_at, odd_at) = (flat_mut(even), flat_mut(odd));
         let np = nb * BLOCK;
         for (f, &cosine) in COSINE.iter().enumerate() {
             let w = flat(&self.weights[f * nb..(f + 1) * nb]);
             let (at_even, at_odd, odd_sign) = if cosine {
-                (cs, sn, -1.0)
+                (re, im, -1.0)
             } else {
-                (sn, cs, 1.0)
+                (im, re, 1.0)
             };
             let e = &mut even_at[f * np..(f + 1) * np];
             for ((e, w), x) in e.iter_mut().zip(w).zip(at_even) {
@@ -322,7 +378,7 @@ impl SeaExpansion {
         let (even, odd): (&[f64], &[f64]) = (even_at, odd_at);
         // Per parity and register tile, every component's factors times its column of the
         // table into the tile's accumulators (module docs, "Sums"), then out to the rows.
-        let out = &mut out[..nt * FIELDS];
+        let summed = &mut summed[..nt * SUMMED];
         let nc = sea.components;
         for (p, x) in [even, odd].into_iter().enumerate() {
             let rows = rows_of_parity(nt, p);
@@ -330,10 +386,14 @@ impl SeaExpansion {
             for tile in 0..rows.div_ceil(BLOCK * TILE) {
                 let mut acc = [[[0.0; BLOCK]; SUMMED]; TILE];
                 while let Some(s) = segments.next_if(|s| s.tile == tile) {
+                    let from = s.from.max(first);
+                    if from >= s.to {
+                        continue;
+                    }
                     let table =
-                        &self.bessel[p][(tile * nc + s.from) * TILE..(tile * nc + s.to) * TILE];
+                        &self.bessel[p][(tile * nc + from) * TILE..(tile * nc + s.to) * TILE];
                     let x: [&[f64]; SUMMED] =
-                        std::array::from_fn(|f| &x[f * np + s.from..f * np + s.to]);
+                        std::array::from_fn(|f| &x[f * np + from..f * np + s.to]);
                     match s.blocks {
                         1 => tile_sums::<1>(table, x, &mut acc),
                         2 => tile_sums::<2>(table, x, &mut acc),
@@ -346,15 +406,28 @@ impl SeaExpansion {
                         let i = (tile * TILE + r) * BLOCK + lane;
                         if i < rows {
                             for (f, a) in a.iter().enumerate() {
-                                out[(p + 2 * i) * FIELDS + SUMMED_ROW[f]] = a[lane];
+                                summed[(p + 2 * i) * SUMMED + f] = a[lane];
                             }
                         }
                     }
                 }
             }
         }
-        // ζ_x = ∂ζ/∂x (row 1 from row 0) and ∂w_w/∂x (row 3 from row 2): b_{n−1} = b_{n+1} +
-        // 2n a_n from b_N = b_{N+1} = 0, b_0 halved, all over H.
+    }
+
+    /// The five rows `out[n · FIELDS + f]` from the three summed ones: ζ, w_w, ∂w_w/∂t as
+    /// they are, ζ_x = ∂ζ/∂x (row 1 from row 0) and ∂w_w/∂x (row 3 from row 2) by
+    /// differentiation: b_{n−1} = b_{n+1} + 2n a_n from b_N = b_{N+1} = 0, b_0 halved, all
+    /// over H.
+    #[inline(always)]
+    fn finish(&self, summed: &[f64], out: &mut [f64]) {
+        let nt = self.terms;
+        let out = &mut out[..nt * FIELDS];
+        for n in 0..nt {
+            for (f, row) in SUMMED_ROW.iter().enumerate() {
+                out[n * FIELDS + row] = summed[n * SUMMED + f];
+            }
+        }
         let inv_h = 1.0 / self.half_width_m;
         for (from, to) in [(0, 1), (2, 3)] {
             let (mut b_next, mut b_next2) = (0.0, 0.0);
@@ -365,6 +438,216 @@ impl SeaExpansion {
             }
             out[to] = 0.5 * b_next * inv_h;
         }
+    }
+
+    /// The time windows of this expansion for a body advancing at `speed_m_s`, so that the
+    /// interval's centre is `x_c = U t + centre` ("Windows"), or `None` when the sea does not
+    /// move along the interval (no component) or needs more than [`MAX_TERMS`] terms in time.
+    pub fn time_windows(&self, sea: &IrregularSea, speed_m_s: f64) -> Option<TimeWindows> {
+        let nc = sea.components;
+        // Encounter frequencies Ω_j = ω_j + k_j U: Ψ_j(t) = Ψ_j(t_w) + Ω_j (t − t_w).
+        let omega: Vec<f64> = (0..nc)
+            .map(|j| sea.frequency_rad_s[j] + sea.wavenumber_rad_m[j] * speed_m_s)
+            .collect();
+        let omega_max = omega.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+        if !(omega_max > 0.0 && omega_max.is_finite()) {
+            return None;
+        }
+        let half_s = WINDOW_PHASE_RAD / omega_max;
+        let tolerance = TAIL_TOLERANCE / (2 * self.terms) as f64;
+        let probe = bessel_j(WINDOW_PHASE_RAD, MAX_TERMS + 1);
+        let mut tail = 0.0;
+        let mut terms = None;
+        for m in (0..=MAX_TERMS).rev() {
+            tail += if m == 0 { 1.0 } else { 2.0 } * probe[m].abs();
+            if tail > tolerance {
+                terms = Some(m + 1);
+                break;
+            }
+        }
+        let terms = terms.unwrap_or(1);
+        if terms > MAX_TERMS {
+            return None;
+        }
+        // ε_m J_m(d_j), d_j = Ω_j τ, at m · (blocks · BLOCK) + j; J_m(−d) = (−1)^m J_m(d).
+        let np = self.blocks * BLOCK;
+        let mut amplitude = vec![0.0; terms * np];
+        for (j, w) in omega.iter().enumerate() {
+            let jm = bessel_j(w.abs() * half_s, terms);
+            for (m, v) in jm.iter().enumerate() {
+                let eps = if m == 0 { 1.0 } else { 2.0 };
+                let sign = if w.is_sign_negative() && m % 2 == 1 {
+                    -1.0
+                } else {
+                    1.0
+                };
+                amplitude[m * np + j] = sign * eps * v;
+            }
+        }
+        // Per term, the components before the first with an amplitude of at least δ_t.
+        let drop = tolerance / terms as f64;
+        let first = (0..terms)
+            .map(|m| {
+                amplitude[m * np..m * np + nc]
+                    .iter()
+                    .position(|a| a.abs() >= drop)
+                    .unwrap_or(nc)
+            })
+            .collect();
+        Some(TimeWindows {
+            speed_m_s,
+            half_s,
+            terms,
+            amplitude,
+            first,
+        })
+    }
+
+    /// The terms `D_m` of window `index` of `windows` into `d`, laid out for
+    /// [`Self::from_window`]: the three summed rows' `SUMMED · N` values in groups of
+    /// [`GROUP`], each group's M terms one after another (`d[(g · M + m) · GROUP + v]`, value
+    /// `g · GROUP + v` at `n · SUMMED + f`); `scratch` from [`Self::scratch`].
+    #[inline(always)]
+    pub fn window(
+        &self,
+        sea: &IrregularSea,
+        windows: &TimeWindows,
+        index: i64,
+        scratch: &mut SeriesScratch,
+        d: &mut Vec<f64>,
+    ) {
+        let t_w = windows.centre_s(index);
+        self.phases(sea, windows.speed_m_s * t_w + self.centre_m, t_w, scratch);
+        let per = SUMMED * self.terms;
+        let (groups, mt) = (per.div_ceil(GROUP), windows.terms);
+        d.resize(groups * mt * GROUP, 0.0);
+        let np = self.blocks * BLOCK;
+        let SeriesScratch {
+            sin,
+            cos,
+            even,
+            odd,
+            re,
+            im,
+            summed,
+        } = scratch;
+        summed.resize(per, 0.0);
+        let (sn, cs) = (flat(sin), flat(cos));
+        for m in 0..mt {
+            // iᵐ e^{iΨ} times ε_m J_m(d_j).
+            let a = &windows.amplitude[m * np..(m + 1) * np];
+            let (r, i) = (flat_mut(re), flat_mut(im));
+            let (rs, is, r_from_cos) = match m % 4 {
+                0 => (1.0, 1.0, true),
+                1 => (-1.0, 1.0, false),
+                2 => (-1.0, -1.0, true),
+                _ => (1.0, -1.0, false),
+            };
+            let (r_src, i_src) = if r_from_cos { (cs, sn) } else { (sn, cs) };
+            for (((r, i), a), (x, y)) in r
+                .iter_mut()
+                .zip(i.iter_mut())
+                .zip(a)
+                .zip(r_src.iter().zip(i_src))
+            {
+                *r = a * (rs * x);
+                *i = a * (is * y);
+            }
+            let first = windows.first[m];
+            self.products(sea, flat(re), flat(im), first, even, odd, summed);
+            for (g, values) in summed.chunks(GROUP).enumerate() {
+                d[(g * mt + m) * GROUP..][..values.len()].copy_from_slice(values);
+            }
+        }
+    }
+
+    /// The coefficients `C_{f,n}` at `out[n · FIELDS + f]` at time `t_s` in window `index`
+    /// from its terms `d` ([`Self::window`]): `Σ_m D_m T_m(s)`, `s = (t − t_w)/τ`, a group of
+    /// values at a time in registers, each term loaded once.
+    #[inline(always)]
+    pub fn from_window(
+        &self,
+        windows: &TimeWindows,
+        index: i64,
+        d: &[f64],
+        t_s: f64,
+        scratch: &mut SeriesScratch,
+        out: &mut [f64],
+    ) {
+        let s = (t_s - windows.centre_s(index)) / windows.half_s;
+        let mt = windows.terms;
+        let mut t = [0.0; MAX_TERMS];
+        let (mut t_prev, mut t_cur) = (1.0, s);
+        for (m, t) in t[..mt].iter_mut().enumerate() {
+            *t = match m {
+                0 => 1.0,
+                1 => s,
+                _ => {
+                    let t_next = (s + s).mul_add(t_cur, -t_prev);
+                    (t_prev, t_cur) = (t_cur, t_next);
+                    t_next
+                }
+            };
+        }
+        let per = SUMMED * self.terms;
+        let summed = &mut scratch.summed;
+        summed.resize(per.div_ceil(GROUP) * GROUP, 0.0);
+        for (acc_out, d) in summed
+            .chunks_exact_mut(GROUP)
+            .zip(d.chunks_exact(mt * GROUP))
+        {
+            let mut terms = d.chunks_exact(GROUP);
+            let mut acc: [f64; GROUP] = terms
+                .next()
+                .expect("at least one term")
+                .try_into()
+                .expect("a group");
+            for (d, &t) in terms.zip(&t[1..mt]) {
+                for (a, d) in acc.iter_mut().zip(d) {
+                    *a = d.mul_add(t, *a);
+                }
+            }
+            acc_out.copy_from_slice(&acc);
+        }
+        self.finish(&summed[..per], out);
+    }
+}
+
+/// Values a time window's evaluation keeps in registers at a time ([`SeaExpansion::from_window`]):
+/// four AVX-512 registers.
+const GROUP: usize = 32;
+
+/// The largest encounter phase `Ω_max τ` a time window's half-length spans (module docs,
+/// "Windows"): the terms in time, and the memory each instant reads, grow with it (M ≈ 25 at
+/// 4 rad for the tail), the windows' share of the cost per instant falls with it. 3, 4 and 6
+/// rad timed alike (1000-encounter run of preset B, within the machine's noise).
+pub const WINDOW_PHASE_RAD: f64 = 4.0;
+
+/// A sea's coefficients in time windows (module docs, "Windows"): over window w, of centre
+/// `t_w = (2w + 1) τ` and half-length τ, each instant's coefficients are `Σ_m D_m T_m(s)`.
+#[derive(Clone, Debug)]
+pub struct TimeWindows {
+    /// The speed U the interval's centre advances at (m/s).
+    pub speed_m_s: f64,
+    /// Half-length τ of a window (s).
+    pub half_s: f64,
+    /// Terms M in time.
+    pub terms: usize,
+    /// `±ε_m J_m(|Ω_j| τ)` at `m · padded components + j`.
+    amplitude: Vec<f64>,
+    /// Per term m, the components before the first whose amplitude is not negligible.
+    first: Vec<usize>,
+}
+
+impl TimeWindows {
+    /// The window holding `t_s`.
+    pub fn index(&self, t_s: f64) -> i64 {
+        (t_s / (2.0 * self.half_s)).floor() as i64
+    }
+
+    /// The centre t_w of window `index` (s).
+    pub fn centre_s(&self, index: i64) -> f64 {
+        (2 * index + 1) as f64 * self.half_s
     }
 }
 
@@ -504,8 +787,43 @@ mod tests {
             })
             .collect();
         let (k_max, w_max) = (sea.wavenumber_rad_m[202], sea.frequency_rad_s[202]);
+        // The instant's coefficients from the components, then (module docs, "Windows") from
+        // the time window holding t for a body at U = 6, −3 (some Ω_j < 0) and 0 m/s, at
+        // instants inside windows and at their ends.
+        let mut cases = vec![];
         for (xg, t) in [(0.0, 0.0), (12.3, 2.05), (2000.0, 333.3)] {
             e.coefficients(&sea, xg + e.centre_m, t, &mut scratch, &mut c);
+            cases.push((xg, t, c.clone()));
+        }
+        let mut windowed = 0;
+        for speed in [6.0, -3.0, 0.0] {
+            let tw = e
+                .time_windows(&sea, speed)
+                .expect("a moving sea has windows");
+            assert!(tw.terms > 10 && tw.terms < 40, "{} terms in time", tw.terms);
+            let edge = 2.0 * tw.half_s * 37.0;
+            let mut d = vec![];
+            for t in [
+                0.0,
+                2.05,
+                333.3,
+                edge,
+                edge.next_down(),
+                edge + 0.3 * tw.half_s,
+            ] {
+                let index = tw.index(t);
+                let s = (t - tw.centre_s(index)) / tw.half_s;
+                // Within the window to the round-off of t − t_w (where T_m(s) exceeds 1 by
+                // m² δs at most: the series still holds).
+                assert!(s.abs() <= 1.0 + 1e-12, "t {t} at s {s} of window {index}");
+                e.window(&sea, &tw, index, &mut scratch, &mut d);
+                e.from_window(&tw, index, &d, t, &mut scratch, &mut c);
+                cases.push((speed * t, t, c.clone()));
+                windowed += 1;
+            }
+        }
+        assert_eq!(windowed, 18);
+        for (xg, t, c) in cases {
             for i in 0..=40 {
                 let u = -1.0 + i as f64 / 20.0;
                 let direct = sea.sums_at(xg + e.centre_m + u * e.half_width_m, t);
@@ -530,7 +848,7 @@ mod tests {
                     // carries a few ulps of it in round-off, differently in either sum.
                     // The slopes (rows 1, 3, derivatives of rows 0, 2) carry the tail and the
                     // differentiation's round-off times up to k_max (module docs).
-                    let arg = k_max * (xg + 1.0) + w_max * t;
+                    let arg = k_max * (xg.abs() + 1.0) + w_max * t.abs();
                     let tail = match f {
                         1 => k_max * scale[0],
                         3 => k_max * scale[2],
