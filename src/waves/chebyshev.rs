@@ -74,7 +74,6 @@ pub const TAIL_TOLERANCE: f64 = 1e-15;
 /// The sums formed per term and component: ζ, w_w, ∂w_w/∂t (rows 0, 2, 4 of [`FIELDS`]); the
 /// slopes (rows 1, 3) follow by differentiation.
 const SUMMED: usize = 3;
-const SUMMED_ROW: [usize; SUMMED] = [0, 2, 4];
 
 /// Components are taken in blocks of this many (padded with zero weights), so the sums over
 /// components vectorise and every instruction set adds them in the same order.
@@ -418,25 +417,32 @@ impl SeaExpansion {
     /// The five rows `out[n · FIELDS + f]` from the three summed ones: ζ, w_w, ∂w_w/∂t as
     /// they are, ζ_x = ∂ζ/∂x (row 1 from row 0) and ∂w_w/∂x (row 3 from row 2) by
     /// differentiation: b_{n−1} = b_{n+1} + 2n a_n from b_N = b_{N+1} = 0, b_0 halved, all
-    /// over H.
+    /// over H. One pass from the last term down, each term's five values written together.
     #[inline(always)]
     fn finish(&self, summed: &[f64], out: &mut [f64]) {
         let nt = self.terms;
-        let out = &mut out[..nt * FIELDS];
-        for n in 0..nt {
-            for (f, row) in SUMMED_ROW.iter().enumerate() {
-                out[n * FIELDS + row] = summed[n * SUMMED + f];
-            }
-        }
         let inv_h = 1.0 / self.half_width_m;
-        for (from, to) in [(0, 1), (2, 3)] {
-            let (mut b_next, mut b_next2) = (0.0, 0.0);
-            for n in (1..nt).rev() {
-                let b = b_next2 + 2.0 * n as f64 * out[n * FIELDS + from];
-                out[n * FIELDS + to] = b_next * inv_h;
-                (b_next2, b_next) = (b_next, b);
+        // (b_{n+1}, b_{n+2}) of ζ and of w_w.
+        let (mut z1, mut z2, mut w1, mut w2) = (0.0, 0.0, 0.0, 0.0);
+        let rows = out[..nt * FIELDS]
+            .chunks_exact_mut(FIELDS)
+            .zip(summed[..nt * SUMMED].chunks_exact(SUMMED))
+            .enumerate()
+            .rev();
+        for (n, (o, a)) in rows {
+            let (o, a): (&mut [f64; FIELDS], &[f64; SUMMED]) = (
+                o.try_into().expect("FIELDS values"),
+                a.try_into().expect("SUMMED values"),
+            );
+            (o[0], o[2], o[4]) = (a[0], a[1], a[2]);
+            if n == 0 {
+                (o[1], o[3]) = (0.5 * z1 * inv_h, 0.5 * w1 * inv_h);
+            } else {
+                (o[1], o[3]) = (z1 * inv_h, w1 * inv_h);
+                let two_n = 2.0 * n as f64;
+                (z2, z1) = (z1, z2 + two_n * a[0]);
+                (w2, w1) = (w1, w2 + two_n * a[1]);
             }
-            out[to] = 0.5 * b_next * inv_h;
         }
     }
 
