@@ -50,11 +50,13 @@ impl SectionShape {
     /// The section of chine beam `beam_m` and deadrise `deadrise_rad` (0 < β < π/2), a prism's.
     pub fn new(beam_m: f64, deadrise_rad: f64) -> Self {
         let half_beam_m = 0.5 * beam_m;
+        // One `tan` for both (the kernel forms this shape at every evaluation).
+        let tan_deadrise = deadrise_rad.tan();
         Self {
             half_beam_m,
             deadrise_rad,
-            cot_deadrise: 1.0 / deadrise_rad.tan(),
-            chine_height_m: half_beam_m * deadrise_rad.tan(),
+            cot_deadrise: 1.0 / tan_deadrise,
+            chine_height_m: half_beam_m * tan_deadrise,
             keel_height_m: 0.0,
             keel_slope: 0.0,
             half_beam_slope: 0.0,

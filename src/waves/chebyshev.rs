@@ -626,7 +626,10 @@ const GROUP: usize = 32;
 /// The largest encounter phase `Ω_max τ` a time window's half-length spans (module docs,
 /// "Windows"): the terms in time, and the memory each instant reads, grow with it (M ≈ 25 at
 /// 4 rad for the tail), the windows' share of the cost per instant falls with it. 3, 4 and 6
-/// rad timed alike (1000-encounter run of preset B, within the machine's noise).
+/// rad timed alike at the default step (150-encounter runs of preset B, within the machine's
+/// noise). A window pays for itself over about a dozen new instants: at 10 ms steps (ten times
+/// the default; 7 instants a window for preset B at V/√L 6) the coefficients cost more than
+/// forming each instant directly (benches/README.md, session 10).
 pub const WINDOW_PHASE_RAD: f64 = 4.0;
 
 /// A sea's coefficients in time windows (module docs, "Windows"): over window w, of centre
