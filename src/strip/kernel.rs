@@ -455,26 +455,15 @@ pub(super) fn cached_elevation_m(
     })
 }
 
-/// `Σ_n c_n T_n(u)` by `T_{n+1} = 2u T_n − T_{n−1}`, fused as [`chebyshev_chunks`] (the same
-/// bits): compiled with FMA where the CPU has it, since outside the kernel's vector code
-/// `f64::mul_add` is a call to the library's `fma` (3 % of an irregular run, perf).
+/// `Σ_n c_n T_n(u)` ([`crate::waves::chebyshev::chebyshev_t`], the same bits as
+/// [`chebyshev_chunks`]): compiled with FMA where the CPU has it, since outside the kernel's
+/// vector code `f64::mul_add` is a call to the library's `fma` (3 % of an irregular run, perf).
 fn chebyshev_sum<'a>(c: impl Iterator<Item = &'a f64>, u: f64) -> f64 {
     #[inline(always)]
     fn body<'a>(c: impl Iterator<Item = &'a f64>, u: f64) -> f64 {
-        let (mut t_prev, mut t_cur, mut sum) = (1.0, u, 0.0);
-        for (n, &c) in c.enumerate() {
-            let t = match n {
-                0 => 1.0,
-                1 => u,
-                _ => {
-                    let t_next = (u + u).mul_add(t_cur, -t_prev);
-                    (t_prev, t_cur) = (t_cur, t_next);
-                    t_next
-                }
-            };
-            sum = if n == 0 { c } else { c.mul_add(t, sum) };
-        }
-        sum
+        let mut terms = c.zip(crate::waves::chebyshev::chebyshev_t(u));
+        let first = terms.next().map_or(0.0, |(c, _)| *c);
+        terms.fold(first, |sum, (c, t)| c.mul_add(t, sum))
     }
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "fma")]

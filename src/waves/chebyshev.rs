@@ -177,21 +177,7 @@ impl SeaExpansion {
         let nc = sea.components;
         let c_max = sea.wavenumber_rad_m.iter().copied().fold(0.0, f64::max) * half;
         // The number of terms from the largest c: the tail of Σ ε_n |J_n(c_max)| max(1, n²/c).
-        let probe = bessel_j(c_max, MAX_TERMS + 1);
-        let mut tail = 0.0;
-        let mut terms = None;
-        for n in (0..=MAX_TERMS).rev() {
-            let slope = ((n * n) as f64 / c_max).max(1.0);
-            tail += if n == 0 { 1.0 } else { 2.0 } * probe[n].abs() * slope;
-            if tail > TAIL_TOLERANCE {
-                terms = Some(n + 1);
-                break;
-            }
-        }
-        let terms = terms.unwrap_or(1);
-        if terms > MAX_TERMS {
-            return None;
-        }
+        let terms = terms_for_tail(c_max, TAIL_TOLERANCE, |n| ((n * n) as f64 / c_max).max(1.0))?;
         let blocks = nc.div_ceil(BLOCK);
         let drop = dropped_entry(terms);
         let tiles = [0, 1].map(|p| rows_of_parity(terms, p).div_ceil(BLOCK * TILE));
@@ -461,20 +447,7 @@ impl SeaExpansion {
         }
         let half_s = WINDOW_PHASE_RAD / omega_max;
         let tolerance = TAIL_TOLERANCE / (2 * self.terms) as f64;
-        let probe = bessel_j(WINDOW_PHASE_RAD, MAX_TERMS + 1);
-        let mut tail = 0.0;
-        let mut terms = None;
-        for m in (0..=MAX_TERMS).rev() {
-            tail += if m == 0 { 1.0 } else { 2.0 } * probe[m].abs();
-            if tail > tolerance {
-                terms = Some(m + 1);
-                break;
-            }
-        }
-        let terms = terms.unwrap_or(1);
-        if terms > MAX_TERMS {
-            return None;
-        }
+        let terms = terms_for_tail(WINDOW_PHASE_RAD, tolerance, |_| 1.0)?;
         // ε_m J_m(d_j), d_j = Ω_j τ, at m · (blocks · BLOCK) + j; J_m(−d) = (−1)^m J_m(d).
         let np = self.blocks * BLOCK;
         let mut amplitude = vec![0.0; terms * np];
@@ -583,17 +556,8 @@ impl SeaExpansion {
         let s = (t_s - windows.centre_s(index)) / windows.half_s;
         let mt = windows.terms;
         let mut t = [0.0; MAX_TERMS];
-        let (mut t_prev, mut t_cur) = (1.0, s);
-        for (m, t) in t[..mt].iter_mut().enumerate() {
-            *t = match m {
-                0 => 1.0,
-                1 => s,
-                _ => {
-                    let t_next = (s + s).mul_add(t_cur, -t_prev);
-                    (t_prev, t_cur) = (t_cur, t_next);
-                    t_next
-                }
-            };
+        for (t, v) in t[..mt].iter_mut().zip(chebyshev_t(s)) {
+            *t = v;
         }
         let per = SUMMED * self.terms;
         let summed = &mut scratch.summed;
@@ -658,6 +622,36 @@ impl TimeWindows {
     pub fn centre_s(&self, index: i64) -> f64 {
         (2 * index + 1) as f64 * self.half_s
     }
+}
+
+/// The fewest terms N of a Jacobi–Anger series in `c` whose tail `Σ_{n≥N} ε_n |J_n(c)|
+/// weight(n)` is at most `tolerance` (module docs, "Truncation" and "Windows"), or `None` past
+/// [`MAX_TERMS`].
+fn terms_for_tail(c: f64, tolerance: f64, weight: impl Fn(usize) -> f64) -> Option<usize> {
+    let probe = bessel_j(c, MAX_TERMS + 1);
+    let mut tail = 0.0;
+    for n in (0..=MAX_TERMS).rev() {
+        tail += if n == 0 { 1.0 } else { 2.0 } * probe[n].abs() * weight(n);
+        if tail > tolerance {
+            return (n < MAX_TERMS).then_some(n + 1);
+        }
+    }
+    Some(1)
+}
+
+/// `T_0(s), T_1(s), …` by `T_{n+1} = 2s T_n − T_{n−1}`, each step one fused multiply–add (the
+/// same bits as the kernel's vector recurrence, `strip::kernel::chebyshev_chunks`).
+#[inline(always)]
+pub(crate) fn chebyshev_t(s: f64) -> impl Iterator<Item = f64> {
+    let mut pair = (1.0, s);
+    std::iter::from_fn(
+        #[inline(always)]
+        move || {
+            let (t, next) = pair;
+            pair = (next, (s + s).mul_add(next, -t));
+            Some(t)
+        },
+    )
 }
 
 /// The largest `|s_n ε_n J_n(c_j)|` a row may leave out at the start (module docs,
