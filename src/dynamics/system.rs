@@ -72,6 +72,9 @@ pub struct PlaningModel {
     pub quadrature: Quadrature,
     /// Duration of the wave-amplitude ramp T_r (s); 0 for none.
     pub ramp_s: f64,
+    /// The friction lever x_D of `hull` with `lines` ([`HullLines::friction_lever_m`]),
+    /// formed with the quadrature: a `tan` every evaluation otherwise.
+    friction_lever_m: f64,
 }
 
 impl PlaningModel {
@@ -128,6 +131,7 @@ impl PlaningModel {
             &transom,
             scan_intervals(&hull, &wave),
         );
+        let friction_lever_m = lines.friction_lever_m(&hull);
         Self {
             hull,
             lines,
@@ -137,6 +141,7 @@ impl PlaningModel {
             options,
             quadrature,
             ramp_s,
+            friction_lever_m,
         }
     }
 
@@ -226,8 +231,8 @@ impl PlaningModel {
         };
         let r_z = self.weight_n() - ct * (ig.f_h_no_accel_n + ig.f_cfd_n) - f_b_vertical_n
             + friction_n * st;
-        let r_theta = ig.m_h_no_accel_n_m + ig.m_cfd_n_m + ig.m_b_n_m
-            - friction_n * self.lines.friction_lever_m(&self.hull);
+        let r_theta =
+            ig.m_h_no_accel_n_m + ig.m_cfd_n_m + ig.m_b_n_m - friction_n * self.friction_lever_m;
         let mm = MassMatrix::new(
             self.hull.mass_kg,
             self.hull.pitch_inertia_kg_m2(),

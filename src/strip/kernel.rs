@@ -17,8 +17,8 @@
 //! - **Dry stations skipped.** A chunk whose keel is dry at every station (h ≤ 0) stops after
 //!   its immersion.
 //! - **Constants hoisted.** Everything that is the same at every station (the wave's amplitude
-//!   factors, 1/cosθ, the linear parts of x_k, z_k, ẋ_k and ḋ) is formed once per evaluation,
-//!   and the constant factors of m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g)
+//!   factors, 1/cosθ, the linear parts of x_k, z_k, ẋ_k and ḋ) is formed once per evaluation
+//!   (the prism's section and cosβ once per run, with the strips), and the constant factors of m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g)
 //!   multiply the sums once at the end instead of every station.
 //! - **Only what is asked.** `body::<false>` sums just the integrals the equations of motion
 //!   use (C_A, C_D, C_N, the forces and moments without the accelerations, the wetted area and length), for an
@@ -47,7 +47,7 @@
 //!   results.
 
 use super::integrals::ForceIntegrals;
-use super::quadrature::{StationLines, UniformStrips};
+use super::quadrature::{PrismSection, StationLines, UniformStrips};
 use super::section::Snapshot;
 use crate::hull::PrismaticHull;
 use crate::model::{AddedMassCoefficient, AfterChineWetting, CrossflowSign, Immersion, SlamForce};
@@ -93,6 +93,7 @@ impl Sums {
     /// (`m_a_factor` on everything built from m_a, `f_cfd_factor` on f_cfd, `f_b_factor` on f_b), then the integrals.
     /// Without `ALL` the coefficients the motion does not need (C_B, C_C, C_E … C_H, C_K,
     /// C_M, C_O … C_R) were not summed and are NaN.
+    #[inline(always)]
     fn finish<const ALL: bool>(&self, k: &Consts) -> ForceIntegrals {
         let lanes = |j: usize| {
             let v = &self.0[j];
@@ -212,10 +213,11 @@ struct Consts {
 }
 
 impl Consts {
-    fn new(inst: &Snapshot, hull: &PrismaticHull, warped: bool) -> Self {
+    #[inline(always)]
+    fn new(inst: &Snapshot, prism: PrismSection, warped: bool) -> Self {
         let o = inst.options;
         let (st, ct, td) = (inst.sin_theta, inst.cos_theta, inst.theta_dot_rad_s);
-        let shape = hull.section_at(0.0);
+        let shape = prism.shape;
         let (h_per_d, h_rate_per_d, dh_dx_keel, dh_dx_per_zeta_x) = match o.immersion {
             Immersion::Normal => (1.0 / ct, st * td / (ct * ct), -st / ct, 1.0),
             Immersion::Cos => (ct, -st * td, -st * ct, ct * ct),
@@ -252,7 +254,7 @@ impl Consts {
         let (cm, cos_deadrise) = if warped {
             (1.0, 1.0)
         } else {
-            (cm, shape.deadrise_rad.cos())
+            (cm, prism.cos_deadrise)
         };
         let (p0, p1) = match (o.hydrodynamic, o.added_mass_coefficient) {
             (false, _) => (0.0, 0.0),
@@ -317,7 +319,7 @@ pub(super) fn body<const ALL: bool>(
     strips: &UniformStrips,
 ) -> ForceIntegrals {
     let lines = strips.station_lines();
-    let k = Consts::new(inst, hull, lines.is_some());
+    let k = Consts::new(inst, strips.prism_section(hull), lines.is_some());
     match (inst.wave, inst.options.orbital_depth_decay, lines) {
         (Wave::Calm, _, None) => stations::<false, false, ALL, false, false>(inst, &k, strips, &[]),
         (Wave::Regular(_), false, None) => {
@@ -955,7 +957,12 @@ struct Phase {
 impl Phase {
     /// The phase of a wave `(k, ω)` over stations `width_m` apart at trim cosθ.
     fn new(k: f64, om: f64, width_m: f64, cos_theta: f64) -> Self {
-        let step = (k * width_m * cos_theta).sin_cos();
+        // Calm water and irregular seas (k = 0) need no library call: sin_cos(0) = (0, 1).
+        let step = if k == 0.0 {
+            (0.0, 1.0)
+        } else {
+            (k * width_m * cos_theta).sin_cos()
+        };
         // The chunk's rotation, LANES = 2³ steps, by three angle doublings.
         let mut chunk = step;
         for _ in 0..3 {

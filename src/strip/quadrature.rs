@@ -4,7 +4,7 @@
 
 use super::pieces::GaussPieces;
 use super::transom::TransomCorrection;
-use crate::hull::{HullLines, PrismaticHull};
+use crate::hull::{HullLines, PrismaticHull, SectionShape};
 use serde::{Deserialize, Serialize};
 
 /// A warped hull's sections at the uniform stations, as arrays over the stations (structure of
@@ -50,6 +50,30 @@ impl StationLines {
     }
 }
 
+/// A prism's section with its cosβ (see [`UniformStrips::prism_section`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct PrismSection {
+    pub shape: SectionShape,
+    pub cos_deadrise: f64,
+    beam_m: f64,
+}
+
+impl PrismSection {
+    fn of(hull: &PrismaticHull) -> Self {
+        Self {
+            shape: hull.section_at(0.0),
+            cos_deadrise: hull.deadrise_rad.cos(),
+            beam_m: hull.beam_m,
+        }
+    }
+
+    /// Formed from a hull of `hull`'s beam and deadrise (bit for bit).
+    fn is_of(&self, hull: &PrismaticHull) -> bool {
+        self.beam_m.to_bits() == hull.beam_m.to_bits()
+            && self.shape.deadrise_rad.to_bits() == hull.deadrise_rad.to_bits()
+    }
+}
+
 /// The seed's method: the keel length cut into N equal strips, each represented by its midpoint
 /// (a midpoint rule, first order where the integrand jumps, as it does at chine wetting).
 #[derive(Clone, Debug, PartialEq)]
@@ -57,6 +81,9 @@ pub struct UniformStrips {
     x_m: Vec<f64>,
     c_tr: Vec<f64>,
     width_m: f64,
+    /// The hull's prism section (a hull with lines: its transom section) and cosβ, formed once
+    /// here because the kernel needs them at every evaluation (a `tan` and a `cos`).
+    prism: PrismSection,
     /// A warped hull's sections at the stations; `None` on a prism.
     lines: Option<Box<StationLines>>,
 }
@@ -70,8 +97,9 @@ impl UniformStrips {
         }
     }
 
-    /// `sections` strips between the transom `x_tr` and the bow `x_bow`, with C_tr precomputed.
-    pub fn new(sections: usize, transom_x_m: f64, bow_x_m: f64, c_tr: &TransomCorrection) -> Self {
+    /// `sections` strips between the transom and the bow of `hull`, with C_tr precomputed.
+    pub fn new(sections: usize, hull: &PrismaticHull, c_tr: &TransomCorrection) -> Self {
+        let (transom_x_m, bow_x_m) = (hull.transom_x_m(), hull.bow_x_m());
         let width_m = (bow_x_m - transom_x_m) / sections as f64;
         let x_m: Vec<f64> = (0..sections)
             .map(|i| transom_x_m + (i as f64 + 0.5) * width_m)
@@ -81,7 +109,20 @@ impl UniformStrips {
             x_m,
             c_tr,
             width_m,
+            prism: PrismSection::of(hull),
             lines: None,
+        }
+    }
+
+    /// The section of `hull` at every station of a prism, with cosβ: the one formed with
+    /// these strips when `hull` has their beam and deadrise (as the model's hull does), else
+    /// formed now.
+    #[inline]
+    pub(super) fn prism_section(&self, hull: &PrismaticHull) -> PrismSection {
+        if self.prism.is_of(hull) {
+            self.prism
+        } else {
+            PrismSection::of(hull)
         }
     }
 
@@ -165,26 +206,23 @@ impl QuadratureChoice {
 }
 
 impl Quadrature {
-    /// The rule `choice` between the transom `transom_x_m` and the bow `bow_x_m` of a hull with
-    /// chine height `chine_height_m` (m), C_tr from `transom`; `scan_intervals` is used by the
-    /// Gauss rule only (see [`GaussPieces::scan_intervals_for`]).
+    /// The rule `choice` between the transom and the bow of the prism `hull`, C_tr from
+    /// `transom`; `scan_intervals` is used by the Gauss rule only (see [`GaussPieces::scan_intervals_for`]).
     pub fn build(
         choice: QuadratureChoice,
-        transom_x_m: f64,
-        bow_x_m: f64,
-        chine_height_m: f64,
+        hull: &PrismaticHull,
         transom: &TransomCorrection,
         scan_intervals: usize,
     ) -> Self {
         match choice {
             QuadratureChoice::Uniform { sections } => {
-                Quadrature::Uniform(UniformStrips::new(sections, transom_x_m, bow_x_m, transom))
+                Quadrature::Uniform(UniformStrips::new(sections, hull, transom))
             }
             QuadratureChoice::Gauss { nodes_per_piece } => Quadrature::Gauss(GaussPieces::new(
                 nodes_per_piece,
-                transom_x_m,
-                bow_x_m,
-                chine_height_m,
+                hull.transom_x_m(),
+                hull.bow_x_m(),
+                hull.chine_height_m(),
                 *transom,
                 scan_intervals,
             )),
@@ -201,14 +239,7 @@ impl Quadrature {
         transom: &TransomCorrection,
         scan_intervals: usize,
     ) -> Self {
-        let q = Self::build(
-            choice,
-            hull.transom_x_m(),
-            hull.bow_x_m(),
-            hull.chine_height_m(),
-            transom,
-            scan_intervals,
-        );
+        let q = Self::build(choice, hull, transom, scan_intervals);
         if lines.is_prism() {
             return q;
         }
