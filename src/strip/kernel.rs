@@ -18,8 +18,9 @@
 //!   its immersion.
 //! - **Constants hoisted.** Everything that is the same at every station (the wave's amplitude
 //!   factors, 1/cosθ, the linear parts of x_k, z_k, ẋ_k and ḋ) is formed once per evaluation
-//!   (the prism's section and cosβ once per run, with the strips), and the constant factors of m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g)
-//!   multiply the sums once at the end instead of every station.
+//!   (the prism's section and cosβ once per run, with the strips), and the constant factors of
+//!   m_a, f_cfd and f_b (C_m π ρ / 2, C_DC cosβ ρ, a_bf ρ g) multiply the sums once at the end
+//!   instead of every station.
 //! - **Only what is asked.** `body::<false>` sums just the integrals the equations of motion
 //!   use (C_A, C_D, C_N, the forces and moments without the accelerations, the wetted area and length), for an
 //!   integrator's stages; `body::<true>` sums all of C_A … C_R for diagnostics. The shared sums
@@ -955,14 +956,20 @@ struct Phase {
 }
 
 impl Phase {
+    /// What calm water and irregular seas carry, which never read a phase: the one
+    /// `Phase::new` gives for k = ω = 0, without its library `sin_cos`.
+    const IDLE: Self = Self {
+        s: [0.0; LANES],
+        c: [0.0; LANES],
+        k: 0.0,
+        om: 0.0,
+        step: (0.0, 1.0),
+        chunk: (0.0, 1.0),
+    };
+
     /// The phase of a wave `(k, ω)` over stations `width_m` apart at trim cosθ.
     fn new(k: f64, om: f64, width_m: f64, cos_theta: f64) -> Self {
-        // Calm water and irregular seas (k = 0) need no library call: sin_cos(0) = (0, 1).
-        let step = if k == 0.0 {
-            (0.0, 1.0)
-        } else {
-            (k * width_m * cos_theta).sin_cos()
-        };
+        let step = (k * width_m * cos_theta).sin_cos();
         // The chunk's rotation, LANES = 2³ steps, by three angle doublings.
         let mut chunk = step;
         for _ in 0..3 {
@@ -1152,7 +1159,11 @@ fn stations<
         }
         f
     };
-    let mut phase = Phase::new(wk, om, w, inst.cos_theta);
+    let mut phase = if REGULAR {
+        Phase::new(wk, om, w, inst.cos_theta)
+    } else {
+        Phase::IDLE
+    };
     let full = n / LANES;
     for ci in 0..full {
         let j0 = ci * LANES;

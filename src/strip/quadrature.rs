@@ -55,7 +55,6 @@ impl StationLines {
 pub(super) struct PrismSection {
     pub shape: SectionShape,
     pub cos_deadrise: f64,
-    beam_m: f64,
 }
 
 impl PrismSection {
@@ -63,13 +62,13 @@ impl PrismSection {
         Self {
             shape: hull.section_at(0.0),
             cos_deadrise: hull.deadrise_rad.cos(),
-            beam_m: hull.beam_m,
         }
     }
 
-    /// Formed from a hull of `hull`'s beam and deadrise (bit for bit).
+    /// Formed from a hull of `hull`'s beam and deadrise (bit for bit: the section's half-beam
+    /// is `B/2`, exact).
     fn is_of(&self, hull: &PrismaticHull) -> bool {
-        self.beam_m.to_bits() == hull.beam_m.to_bits()
+        self.shape.half_beam_m.to_bits() == (0.5 * hull.beam_m).to_bits()
             && self.shape.deadrise_rad.to_bits() == hull.deadrise_rad.to_bits()
     }
 }
@@ -207,7 +206,8 @@ impl QuadratureChoice {
 
 impl Quadrature {
     /// The rule `choice` between the transom and the bow of the prism `hull`, C_tr from
-    /// `transom`; `scan_intervals` is used by the Gauss rule only (see [`GaussPieces::scan_intervals_for`]).
+    /// `transom`; `scan_intervals` is used by the Gauss rule only (see
+    /// [`GaussPieces::scan_intervals_for`]).
     pub fn build(
         choice: QuadratureChoice,
         hull: &PrismaticHull,
